@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(koppla VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(KOPPLA_BUILD_TESTS "Build the unit and integration tests" ON)
+option(KOPPLA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Every third-party dependency is a Debian package; tools/dependencies.txt lists them.
+find_package(fmt REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json REQUIRED)
+if(KOPPLA_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+endif()
+if(KOPPLA_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Shared warning set for all koppla targets.
+add_library(koppla_warnings INTERFACE)
+target_compile_options(koppla_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+
+# Where tests find the third-party validation data (read-only, outside the tree).
+set(KOPPLA_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared folder (design, seed, external data)")
+
+include(cmake/KopplaTargets.cmake)
+
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  # Component step() bodies live in their own .cpp; LTO lets the per-type step loops inline them.
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT KOPPLA_IPO_SUPPORTED OUTPUT KOPPLA_IPO_MESSAGE)
+  if(KOPPLA_IPO_SUPPORTED)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  endif()
+endif()
+
+if(KOPPLA_BUILD_TESTS)
+  add_library(koppla_test_support INTERFACE)
+  target_include_directories(koppla_test_support INTERFACE ${PROJECT_SOURCE_DIR}/tests/support)
+endif()
+
+add_subdirectory(src/core)
+add_subdirectory(src/tlm)
+add_subdirectory(src/hmf)
+add_subdirectory(apps/koppla)
+if(KOPPLA_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(KOPPLA_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

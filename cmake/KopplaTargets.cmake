@@ -1,0 +1,21 @@
+# koppla_add_library(<name> SOURCES ... DEPENDS ...)
+#   Creates koppla_<name> with alias koppla::<name>; include root is src/.
+function(koppla_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;PRIVATE_DEPENDS" ${ARGN})
+  add_library(koppla_${name} STATIC ${ARG_SOURCES})
+  add_library(koppla::${name} ALIAS koppla_${name})
+  target_include_directories(koppla_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(koppla_${name} PUBLIC ${ARG_DEPENDS} PRIVATE koppla_warnings ${ARG_PRIVATE_DEPENDS})
+endfunction()
+
+# koppla_add_test(<name> SOURCES ... DEPENDS ...)
+#   A GoogleTest executable registered in CTest (one CTest entry per test case).
+function(koppla_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest_main koppla_warnings)
+  target_compile_definitions(${name} PRIVATE
+    KOPPLA_SHARED_DIR="${KOPPLA_SHARED_DIR}"
+    KOPPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()

@@ -1,0 +1,43 @@
+#pragma once
+// The component library: type name -> factory. Adding a component is one file pair plus one line
+// in components/registry.cpp.
+
+#include "tlm/Component.hpp"
+
+#include <functional>
+#include <memory>
+#include <string_view>
+#include <vector>
+
+namespace koppla::tlm {
+
+struct ComponentEntry {
+    std::string_view typeName;
+    std::string_view library; // "Hydraulic", "Mechanic", "Signal", "Connectivity"
+    std::function<std::unique_ptr<Component>()> create; // configured, with defaults
+};
+
+class Registry {
+public:
+    template <class T>
+    void add(std::string_view library) {
+        _entries.push_back({T::kTypeName, library, [] {
+                                auto c = std::make_unique<T>();
+                                c->configureComponent();
+                                return std::unique_ptr<Component>(std::move(c));
+                            }});
+    }
+
+    const ComponentEntry* find(std::string_view typeName) const;
+    // A configured component named `name`; Error naming the type if it is unknown.
+    std::unique_ptr<Component> create(std::string_view typeName, std::string_view name) const;
+    const std::vector<ComponentEntry>& entries() const { return _entries; }
+
+private:
+    std::vector<ComponentEntry> _entries;
+};
+
+// koppla's default component library (Hopsan's type names).
+const Registry& defaultRegistry();
+
+} // namespace koppla::tlm

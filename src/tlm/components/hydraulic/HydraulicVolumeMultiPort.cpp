@@ -1,0 +1,51 @@
+#include "tlm/components/hydraulic/HydraulicVolumeMultiPort.hpp"
+
+namespace koppla::tlm {
+
+void HydraulicVolumeMultiPort::configure(Configurator& c) {
+    c.description("Hydraulic volume with a multiport: all connections meet in one TLM junction");
+    c.powerMultiPort("P1", _p1);
+    c.constant("P_high", "High pressure (for animation)", "Pa", 2e7, _pHigh);
+    c.input("V", "Volume", "m^3", 1e-3, _V);
+    c.input("Beta_e", "Bulk modulus", "Pa", 1e9, _betaE);
+    c.input("alpha", "Low-pass coefficient to dampen standing delay-line waves", "-", 0.1, _alpha);
+    c.startValue("P1", hyd::q, 0.0);
+    c.startValue("P1", hyd::p, 1e5);
+}
+
+void HydraulicVolumeMultiPort::initialize() {
+    const std::size_t n = _p1.size();
+    if (n == 0) fail("port P1 is not connected");
+    if (_V() <= 0.0) fail("V must be positive, got {}", _V());
+    if (_alpha() >= 1.0) fail("alpha must be below 1, got {}", _alpha());
+    _cNew.assign(n, 0.0);
+    const double Zc = impedance(n, _V(), _betaE(), _alpha(), _timestep);
+    // Start: p and q of each connection are its start values; c from p = c + Zc*q with the mean.
+    double pTot = 0.0;
+    for (const auto& node : _p1) {
+        pTot += node.p() + Zc * node.q();
+        node.Zc() = Zc;
+    }
+    const double pMean = pTot / double(n);
+    for (const auto& node : _p1) node.c() = 2.0 * pMean - node.p() - Zc * node.q();
+}
+
+void HydraulicVolumeMultiPort::step(double) {
+    const std::size_t n = _p1.size();
+    const double alpha = _alpha();
+    const double Zc = impedance(n, _V(), _betaE(), alpha, _timestep);
+    double cTot = 0.0;
+    for (const auto& node : _p1) cTot += node.c() + 2.0 * Zc * node.q();
+    const double pMean = cTot / double(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto& node = _p1[i];
+        const double c0 = 2.0 * pMean - node.c() - 2.0 * Zc * node.q();
+        _cNew[i] = alpha * node.c() + (1.0 - alpha) * c0;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        _p1[i].Zc() = Zc;
+        _p1[i].c() = _cNew[i];
+    }
+}
+
+} // namespace koppla::tlm

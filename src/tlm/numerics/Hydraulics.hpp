@@ -1,0 +1,27 @@
+#pragma once
+// Shared hydraulic kernels (docs/theory/tlm.md §3).
+
+#include <algorithm>
+#include <cmath>
+
+namespace koppla::tlm {
+
+// Flow from port 1 to port 2 through a turbulent restriction q = Ks sign(dp) sqrt(|dp|) between
+// two TLM ports (p1 = c1 - Zc1 q, p2 = c2 + Zc2 q): the closed-form root.
+inline double turbulentFlow(double Ks, double c1, double c2, double Zc1, double Zc2) {
+    const double Zs = Zc1 + Zc2;
+    const double h = 0.25 * Zs * Zs * Ks * Ks;
+    if (c1 > c2) return Ks * (std::sqrt(c1 - c2 + h) - 0.5 * Ks * Zs);
+    return Ks * (0.5 * Ks * Zs - std::sqrt(c2 - c1 + h));
+}
+
+inline double limit(double x, double lo, double hi) { return x > hi ? hi : (x < lo ? lo : x); }
+
+// Keeps a value inside [xs - xh/2, xs + xh/2] (Hopsan's ValveHysteresis).
+inline double hysteresis(double xs, double xh, double xd) {
+    return limit(xd, xs - 0.5 * xh, xs + 0.5 * xh);
+}
+
+inline double sign(double x) { return x >= 0.0 ? 1.0 : -1.0; }
+
+} // namespace koppla::tlm
