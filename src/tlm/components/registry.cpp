@@ -1,12 +1,16 @@
-// The default component library: one line per component.
+// The default component library: one line per component (and its include).
 #include "tlm/Registry.hpp"
 
 #include "tlm/components/hydraulic/HydraulicLaminarOrifice.hpp"
 #include "tlm/components/hydraulic/HydraulicPressureSensor.hpp"
 #include "tlm/components/hydraulic/HydraulicTankC.hpp"
 #include "tlm/components/hydraulic/HydraulicVolumeMultiPort.hpp"
+// @includes-hydraulic-basic
+// @includes-hydraulic-valves
+// @includes-mechanic
 #include "tlm/components/signal/SignalSink.hpp"
 #include "tlm/components/signal/SignalStep.hpp"
+// @includes-signal
 
 namespace koppla::tlm {
 
@@ -14,15 +18,16 @@ namespace {
 
 Registry makeDefaultRegistry() {
     Registry r;
-    // Hydraulic
     r.add<HydraulicLaminarOrifice>("Hydraulic");
     r.add<HydraulicPressureSensor>("Hydraulic");
     r.add<HydraulicTankC>("Hydraulic");
     r.add<HydraulicVolumeMultiPort>("Hydraulic");
-    // Mechanic
-    // Signal
+    // @hydraulic-basic
+    // @hydraulic-valves
+    // @mechanic
     r.add<SignalSink>("Signal");
     r.add<SignalStep>("Signal");
+    // @signal
     return r;
 }
 
