@@ -7,6 +7,15 @@
 #include "tlm/components/hydraulic/HydraulicVolumeMultiPort.hpp"
 // @includes-hydraulic-basic
 // @includes-hydraulic-valves
+#include "tlm/components/mechanic/MechanicFixedPosition.hpp"
+#include "tlm/components/mechanic/MechanicForceSensor.hpp"
+#include "tlm/components/mechanic/MechanicForceTransformer.hpp"
+#include "tlm/components/mechanic/MechanicFreeLengthWall.hpp"
+#include "tlm/components/mechanic/MechanicPositionSensor.hpp"
+#include "tlm/components/mechanic/MechanicSpeedSensor.hpp"
+#include "tlm/components/mechanic/MechanicTranslationalMass.hpp"
+#include "tlm/components/mechanic/MechanicTranslationalSpring.hpp"
+#include "tlm/components/mechanic/MechanicVelocityTransformer.hpp"
 // @includes-mechanic
 #include "tlm/components/signal/SignalSink.hpp"
 #include "tlm/components/signal/SignalStep.hpp"
@@ -24,6 +33,15 @@ Registry makeDefaultRegistry() {
     r.add<HydraulicVolumeMultiPort>("Hydraulic");
     // @hydraulic-basic
     // @hydraulic-valves
+    r.add<MechanicFixedPosition>("Mechanic");
+    r.add<MechanicForceSensor>("Mechanic");
+    r.add<MechanicForceTransformer>("Mechanic");
+    r.add<MechanicFreeLengthWall>("Mechanic");
+    r.add<MechanicPositionSensor>("Mechanic");
+    r.add<MechanicSpeedSensor>("Mechanic");
+    r.add<MechanicTranslationalMass>("Mechanic");
+    r.add<MechanicTranslationalSpring>("Mechanic");
+    r.add<MechanicVelocityTransformer>("Mechanic");
     // @mechanic
     r.add<SignalSink>("Signal");
     r.add<SignalStep>("Signal");
