@@ -56,8 +56,18 @@ void runCommand(const RunOptions& o) {
     if (o.samples >= 0) s.numSamples = std::size_t(o.samples);
     KOPPLA_CHECK(o.format == "koppla" || o.format == "hopsan", "--format: expected koppla or hopsan, got '{}'", o.format);
 
-    tlm::Simulation sim(*model.system, s, logger);
-    sim.initialize();
+    // Modelling errors found while compiling or initialising name the model file too.
+    auto inModel = [&](auto&& f) {
+        try {
+            f();
+        } catch (const Error& e) {
+            throw Error(fmt::format("{}: {}", o.model, e.what()));
+        }
+    };
+    std::unique_ptr<tlm::Simulation> simPtr;
+    inModel([&] { simPtr = std::make_unique<tlm::Simulation>(*model.system, s, logger); });
+    tlm::Simulation& sim = *simPtr;
+    inModel([&] { sim.initialize(); });
     ProgressBar bar("simulating");
     const auto sim0 = Clock::now();
     sim.run([&](double f) { bar.update(f); });

@@ -112,8 +112,14 @@ ValidationReport runValidation(const ValidationCase& validation, const Logger& l
     ValidationReport report;
     std::vector<double> time;
     for (int run = 0; run < 2; ++run) {
-        tlm::Simulation sim(*model.system, model.settings, logger);
-        sim.simulate();
+        std::unique_ptr<tlm::Simulation> simPtr;
+        try {
+            simPtr = std::make_unique<tlm::Simulation>(*model.system, model.settings, logger);
+            simPtr->simulate();
+        } catch (const Error& e) {
+            throw Error(fmt::format("{}: {}", validation.modelPath.string(), e.what()));
+        }
+        tlm::Simulation& sim = *simPtr;
         report.steps = sim.stepsTaken();
         time = sim.logTime();
         time.resize(sim.loggedSamples());

@@ -1,5 +1,7 @@
 #include "tlm/Simulation.hpp"
 
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -161,6 +163,7 @@ void Simulation::compile() {
     }
 
     // 4. Connection rules (tlm.md §1).
+    std::vector<std::string> dangling;
     for (const NodeInfo& node : m.nodes) {
         std::vector<std::size_t> cPorts, qPorts, power, outputs;
         for (std::size_t id : node.members) {
@@ -181,16 +184,17 @@ void Simulation::compile() {
             throw Error(fmt::format("two Q-type ports on one node: {} and {} (a node joins one C "
                                     "and one Q component; put a C component between them)",
                                     m.portName(m.ports[qPorts[0]]), m.portName(m.ports[qPorts[1]])));
-        if (power.size() == 1 && m.spec(m.ports[power[0]]).required) {
-            const PortInstance& p = m.ports[power[0]];
-            throw Error(fmt::format("{} is a power port with nothing at its other end (a node needs "
-                                    "two power ports: one C and one Q)",
-                                    m.portName(p)));
-        }
+        if (power.size() == 1 && m.spec(m.ports[power[0]]).required)
+            dangling.push_back(m.portName(m.ports[power[0]]));
         if (outputs.size() > 1)
             throw Error(fmt::format("two signal outputs drive one node: {} and {}",
                                     m.portName(m.ports[outputs[0]]), m.portName(m.ports[outputs[1]])));
     }
+
+    if (!dangling.empty())
+        throw Error(fmt::format("{} {} a power port with nothing at its other end (a node needs two "
+                                "power ports: one C and one Q)",
+                                fmt::join(dangling, ", "), dangling.size() == 1 ? "is" : "are each"));
 
     // 5. Node data: one contiguous array, node defaults first.
     std::size_t size = 0;
