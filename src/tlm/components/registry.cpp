@@ -5,6 +5,19 @@
 #include "tlm/components/hydraulic/HydraulicPressureSensor.hpp"
 #include "tlm/components/hydraulic/HydraulicTankC.hpp"
 #include "tlm/components/hydraulic/HydraulicVolumeMultiPort.hpp"
+#include "tlm/components/hydraulic/HydraulicCheckValve.hpp"
+#include "tlm/components/hydraulic/HydraulicFixedDisplacementPump.hpp"
+#include "tlm/components/hydraulic/HydraulicFlowSensor.hpp"
+#include "tlm/components/hydraulic/HydraulicFlowSourceQ.hpp"
+#include "tlm/components/hydraulic/HydraulicHose.hpp"
+#include "tlm/components/hydraulic/HydraulicMultiPressureSourceC.hpp"
+#include "tlm/components/hydraulic/HydraulicMultiTankC.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureSourceC.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureSourceQ.hpp"
+#include "tlm/components/hydraulic/HydraulicTLMlossless.hpp"
+#include "tlm/components/hydraulic/HydraulicTurbulentOrifice.hpp"
+#include "tlm/components/hydraulic/HydraulicVariableDisplacementPump.hpp"
+#include "tlm/components/hydraulic/HydraulicVolume.hpp"
 // @includes-hydraulic-basic
 // @includes-hydraulic-valves
 #include "tlm/components/mechanic/MechanicFixedPosition.hpp"
@@ -31,6 +44,19 @@ Registry makeDefaultRegistry() {
     r.add<HydraulicPressureSensor>("Hydraulic");
     r.add<HydraulicTankC>("Hydraulic");
     r.add<HydraulicVolumeMultiPort>("Hydraulic");
+    r.add<HydraulicCheckValve>("Hydraulic");
+    r.add<HydraulicFixedDisplacementPump>("Hydraulic");
+    r.add<HydraulicFlowSensor>("Hydraulic");
+    r.add<HydraulicFlowSourceQ>("Hydraulic");
+    r.add<HydraulicHose>("Hydraulic");
+    r.add<HydraulicMultiPressureSourceC>("Hydraulic");
+    r.add<HydraulicMultiTankC>("Hydraulic");
+    r.add<HydraulicPressureSourceC>("Hydraulic");
+    r.add<HydraulicPressureSourceQ>("Hydraulic");
+    r.add<HydraulicTLMlossless>("Hydraulic");
+    r.add<HydraulicTurbulentOrifice>("Hydraulic");
+    r.add<HydraulicVariableDisplacementPump>("Hydraulic");
+    r.add<HydraulicVolume>("Hydraulic");
     // @hydraulic-basic
     // @hydraulic-valves
     r.add<MechanicFixedPosition>("Mechanic");
