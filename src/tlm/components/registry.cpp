@@ -32,6 +32,30 @@
 // @includes-mechanic
 #include "tlm/components/signal/SignalSink.hpp"
 #include "tlm/components/signal/SignalStep.hpp"
+#include "tlm/components/signal/SignalConstant.hpp"
+#include "tlm/components/signal/SignalRamp.hpp"
+#include "tlm/components/signal/SignalSineWave.hpp"
+#include "tlm/components/signal/SignalSquareWave.hpp"
+#include "tlm/components/signal/SignalPulse.hpp"
+#include "tlm/components/signal/SignalGain.hpp"
+#include "tlm/components/signal/SignalAdd.hpp"
+#include "tlm/components/signal/SignalSubtract.hpp"
+#include "tlm/components/signal/SignalSum.hpp"
+#include "tlm/components/signal/SignalMultiply.hpp"
+#include "tlm/components/signal/SignalDivide.hpp"
+#include "tlm/components/signal/SignalSaturation.hpp"
+#include "tlm/components/signal/SignalIntegrator2.hpp"
+#include "tlm/components/signal/SignalLP1Filter.hpp"
+#include "tlm/components/signal/SignalHP1Filter.hpp"
+#include "tlm/components/signal/SignalRateLimiter.hpp"
+#include "tlm/components/signal/SignalTripleRoute.hpp"
+#include "tlm/components/signal/SignalGreaterThan.hpp"
+#include "tlm/components/signal/SignalSmallerThan.hpp"
+#include "tlm/components/signal/SignalAnd.hpp"
+#include "tlm/components/signal/SignalOr.hpp"
+#include "tlm/components/signal/SignalNot.hpp"
+#include "tlm/components/signal/SignalSRlatch.hpp"
+#include "tlm/components/signal/SignalUnitDelay.hpp"
 // @includes-signal
 
 namespace koppla::tlm {
@@ -71,6 +95,30 @@ Registry makeDefaultRegistry() {
     // @mechanic
     r.add<SignalSink>("Signal");
     r.add<SignalStep>("Signal");
+    r.add<SignalConstant>("Signal");
+    r.add<SignalRamp>("Signal");
+    r.add<SignalSineWave>("Signal");
+    r.add<SignalSquareWave>("Signal");
+    r.add<SignalPulse>("Signal");
+    r.add<SignalGain>("Signal");
+    r.add<SignalAdd>("Signal");
+    r.add<SignalSubtract>("Signal");
+    r.add<SignalSum>("Signal");
+    r.add<SignalMultiply>("Signal");
+    r.add<SignalDivide>("Signal");
+    r.add<SignalSaturation>("Signal");
+    r.add<SignalIntegrator2>("Signal");
+    r.add<SignalLP1Filter>("Signal");
+    r.add<SignalHP1Filter>("Signal");
+    r.add<SignalRateLimiter>("Signal");
+    r.add<SignalTripleRoute>("Signal");
+    r.add<SignalGreaterThan>("Signal");
+    r.add<SignalSmallerThan>("Signal");
+    r.add<SignalAnd>("Signal");
+    r.add<SignalOr>("Signal");
+    r.add<SignalNot>("Signal");
+    r.add<SignalSRlatch>("Signal");
+    r.add<SignalUnitDelay>("Signal");
     // @signal
     return r;
 }
