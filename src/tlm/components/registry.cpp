@@ -19,6 +19,12 @@
 #include "tlm/components/hydraulic/HydraulicVariableDisplacementPump.hpp"
 #include "tlm/components/hydraulic/HydraulicVolume.hpp"
 // @includes-hydraulic-basic
+#include "tlm/components/hydraulic/Hydraulic22Valve.hpp"
+#include "tlm/components/hydraulic/Hydraulic33Valve.hpp"
+#include "tlm/components/hydraulic/Hydraulic43Valve.hpp"
+#include "tlm/components/hydraulic/HydraulicCylinderC.hpp"
+#include "tlm/components/hydraulic/HydraulicCylinderQ.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureReliefValve.hpp"
 // @includes-hydraulic-valves
 #include "tlm/components/mechanic/MechanicFixedPosition.hpp"
 #include "tlm/components/mechanic/MechanicForceSensor.hpp"
@@ -82,6 +88,12 @@ Registry makeDefaultRegistry() {
     r.add<HydraulicVariableDisplacementPump>("Hydraulic");
     r.add<HydraulicVolume>("Hydraulic");
     // @hydraulic-basic
+    r.add<Hydraulic22Valve>("Hydraulic");
+    r.add<Hydraulic33Valve>("Hydraulic");
+    r.add<Hydraulic43Valve>("Hydraulic");
+    r.add<HydraulicCylinderC>("Hydraulic");
+    r.add<HydraulicCylinderQ>("Hydraulic");
+    r.add<HydraulicPressureReliefValve>("Hydraulic");
     // @hydraulic-valves
     r.add<MechanicFixedPosition>("Mechanic");
     r.add<MechanicForceSensor>("Mechanic");
