@@ -1,6 +1,8 @@
 #include "TlmHarness.hpp"
 #include "Tolerance.hpp"
 
+#include <cmath>
+
 using koppla::testing::TlmHarness;
 
 // Feed-forward: ramp u(t) = t -> delay -> gain (k = 1). The reader of the delay sees the input
@@ -25,4 +27,26 @@ TEST(SignalUnitDelay, ConstantInput) {
     h.add("SignalUnitDelay", "D", {{"in#Value", 3.0}});
     h.run(0.05, 0.01);
     EXPECT_EQ(h.last("D#out#Value"), 3.0);
+}
+
+// Hopsan's logged output of the delay in a loop: constant 1 -> add -> delay -> gain 0.5 -> add.
+// Hopsan sorts the delay before its input's writer (its input does not count as a dependency),
+// so out(0) = start value of the add's output node (0) and out(n) = a(n-1) = 2 - 2^-(n-1).
+// koppla's engine currently drops the reader side instead, which gives the same loop dynamics
+// but logs out(n) = a(n); enable this test when the engine sort follows Hopsan's rule.
+TEST(SignalUnitDelay, DISABLED_LoggedOutputInALoopMatchesHopsan) {
+    TlmHarness h;
+    h.add("SignalConstant", "C", {{"y#Value", 1.0}});
+    h.add("SignalAdd", "A");
+    h.add("SignalUnitDelay", "D");
+    h.add("SignalGain", "G", {{"k#Value", 0.5}});
+    h.connect("C", "y", "A", "in1");
+    h.connect("A", "out", "D", "in");
+    h.connect("D", "out", "G", "in");
+    h.connect("G", "out", "A", "in2");
+    h.run(0.1, 0.01);
+    const auto d = h.series("D#out#Value");
+    EXPECT_EQ(d[0], 0.0);
+    for (std::size_t n = 1; n < d.size(); ++n)
+        EXPECT_REL_NEAR(d[n], 2.0 - std::pow(2.0, -double(n - 1)), 1e-12) << "n = " << n;
 }
