@@ -15,7 +15,9 @@ void HydraulicFixedDisplacementPump::configure(Configurator& c) {
     c.input("C_lp", "Leakage coefficient", "m^3/(s Pa)", 1e-12, _Cl);
 }
 
-void HydraulicFixedDisplacementPump::initialize() { _angle.set(0.0); }
+void HydraulicFixedDisplacementPump::initialize() {
+    _angle.set(0.0);
+}
 
 void HydraulicFixedDisplacementPump::step(double) {
     const double n = _n(), Cl = _Cl();

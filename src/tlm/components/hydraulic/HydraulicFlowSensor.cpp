@@ -8,6 +8,8 @@ void HydraulicFlowSensor::configure(Configurator& c) {
     c.output("out", "Flow", "m^3/s", _out);
 }
 
-void HydraulicFlowSensor::step(double) { _out.set(_p1.q()); }
+void HydraulicFlowSensor::step(double) {
+    _out.set(_p1.q());
+}
 
 } // namespace koppla::tlm

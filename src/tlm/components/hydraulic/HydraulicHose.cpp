@@ -7,7 +7,7 @@ namespace koppla::tlm {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
-constexpr double kKappa = 1.25;           // filter constant of the friction model
+constexpr double kKappa = 1.25; // filter constant of the friction model
 constexpr double kCriticalReynolds = 2300.0;
 } // namespace
 

@@ -26,13 +26,13 @@ private:
     // State of one line end.
     struct End {
         HydraulicNode node;
-        std::vector<double> sent;             // waves sent into the line, one per step
-        FirstOrderTransferFunction friction;  // (1 + s/W2)/(1 + s/W1) on the arriving wave
-        FirstOrderTransferFunction wall;      // (1 + s/W4)/(1 + s/W3) after it
-        double R = 0.0;                       // linearised resistance (averaged over two steps)
+        std::vector<double> sent;            // waves sent into the line, one per step
+        FirstOrderTransferFunction friction; // (1 + s/W2)/(1 + s/W1) on the arriving wave
+        FirstOrderTransferFunction wall;     // (1 + s/W4)/(1 + s/W3) after it
+        double R = 0.0;                      // linearised resistance (averaged over two steps)
         double Rprev = 0.0;
-        double laminarState = 0.0;            // the discrete filter of the laminar friction term
-        double turbulentState = 0.0;          // ... and of its turbulent excess
+        double laminarState = 0.0;   // the discrete filter of the laminar friction term
+        double turbulentState = 0.0; // ... and of its turbulent excess
     };
     End _e1, _e2;
     SignalIn _rho, _eta, _d, _l;
@@ -40,11 +40,11 @@ private:
     double _etaW = 0.03;
 
     // Set up in initialize().
-    double _Zc0 = 0.0;   // impedance of the line without friction
-    double _Rw = 0.0;    // wall resistance
-    double _TN = 0.0;    // delay used in the filters, NT dt
-    double _BC = 0.0;    // 1/(2 kappa NT + 1)
-    double _AC = 0.0;    // -(2 kappa NT - 1)/(2 kappa NT + 1)
+    double _Zc0 = 0.0;           // impedance of the line without friction
+    double _Rw = 0.0;            // wall resistance
+    double _TN = 0.0;            // delay used in the filters, NT dt
+    double _BC = 0.0;            // 1/(2 kappa NT + 1)
+    double _AC = 0.0;            // -(2 kappa NT - 1)/(2 kappa NT + 1)
     std::size_t _delaySteps = 1; // int(NT): steps from sending a wave to its arrival
     std::size_t _write = 0;      // ring-buffer slot written this step
 };

@@ -30,7 +30,7 @@ void HydraulicTLMlossless::initialize() {
     _p2.c() = c2;
     _p1.Zc() = Zc;
     _p2.Zc() = Zc;
-    // deltat < dt gives the shortest line Hopsan has: one buffered step, 2 dt in total.
+    // deltat < 2.5 dt gives the shortest line Hopsan has: one buffered step, 2 dt in total.
     const long n = bufferSteps(_deltat, _timestep);
     _c1.initializeSteps(n, c1);
     _c2.initializeSteps(n, c2);

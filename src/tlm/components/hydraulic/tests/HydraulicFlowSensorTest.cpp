@@ -24,7 +24,8 @@ TEST(HydraulicFlowSensor, ReadsNodeFlow) {
 // the sensor output one time step after it shows in the node.
 TEST(HydraulicFlowSensor, LagsOneStepBehindQComponents) {
     TlmHarness h;
-    h.add("SignalStep", "Step", {{"y_0#Value", 0.0}, {"y_A#Value", 1e-3}, {"t_step#Value", 0.0045}});
+    h.add("SignalStep", "Step",
+          {{"y_0#Value", 0.0}, {"y_A#Value", 1e-3}, {"t_step#Value", 0.0045}});
     h.add("HydraulicFlowSourceQ", "Q");
     h.add("HydraulicFlowSourceQ", "Closed", {{"q#Value", 0.0}});
     h.add("HydraulicVolume", "V");

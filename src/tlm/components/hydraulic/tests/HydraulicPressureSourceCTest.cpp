@@ -22,7 +22,8 @@ TEST(HydraulicPressureSourceC, DrivesOrificeIntoTank) {
 // A connected set pressure is followed in the same step (S runs before C, C before Q).
 TEST(HydraulicPressureSourceC, FollowsSignalInput) {
     TlmHarness h;
-    h.add("SignalStep", "Step", {{"y_0#Value", 10e5}, {"y_A#Value", 20e5}, {"t_step#Value", 0.0055}});
+    h.add("SignalStep", "Step",
+          {{"y_0#Value", 10e5}, {"y_A#Value", 20e5}, {"t_step#Value", 0.0055}});
     h.add("HydraulicPressureSourceC", "S");
     h.add("HydraulicLaminarOrifice", "O", {{"Kc#Value", 1e-11}});
     h.add("HydraulicTankC", "T");

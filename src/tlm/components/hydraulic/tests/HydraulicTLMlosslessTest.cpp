@@ -18,7 +18,9 @@ void buildLine(TlmHarness& h, double deltat) {
     h.connect("A", "P1", "L", "P1");
 }
 
-double at(bool reached) { return reached ? 1.0 : 0.0; }
+double at(bool reached) {
+    return reached ? 1.0 : 0.0;
+}
 } // namespace
 
 // Closed end B: the wave Z Q0 launched at A (6 ms) reaches B after T = 10 ms and doubles there
@@ -86,4 +88,16 @@ TEST(HydraulicTLMlossless, RejectsBadParameters) {
         h.system().find("L")->setValue(key, value);
         EXPECT_THROW(h.run(0.01, kDt), koppla::Error) << key;
     }
+}
+
+// initialize() resets the delay buffers: a second run on the same components repeats the first.
+TEST(HydraulicTLMlossless, SecondRunRepeatsTheFirst) {
+    TlmHarness h;
+    buildLine(h, 0.01);
+    h.add("HydraulicFlowSourceQ", "B", {{"q#Value", 0.0}});
+    h.connect("L", "P2", "B", "P1");
+    h.run(0.03, kDt);
+    const auto first = h.series("B#P1#Pressure");
+    h.run(0.03, kDt);
+    EXPECT_EQ(h.series("B#P1#Pressure"), first);
 }

@@ -13,7 +13,8 @@ constexpr double kA = 1e-5, kCq = 0.67, kRho = 870.0;
 void buildBetweenTanks(TlmHarness& h, double p1, double p2) {
     h.add("HydraulicTankC", "T1", {{"p", p1}});
     h.add("HydraulicTankC", "T2", {{"p", p2}});
-    h.add("HydraulicTurbulentOrifice", "O", {{"A#Value", kA}, {"C_q#Value", kCq}, {"rho#Value", kRho}});
+    h.add("HydraulicTurbulentOrifice", "O",
+          {{"A#Value", kA}, {"C_q#Value", kCq}, {"rho#Value", kRho}});
     h.connect("T1", "P1", "O", "P1");
     h.connect("O", "P2", "T2", "P1");
 }
@@ -48,7 +49,8 @@ TEST(HydraulicTurbulentOrifice, CavitatingPortHeldAtZeroPressure) {
     TlmHarness h;
     h.add("HydraulicPressureSourceC", "S", {{"p#Value", -1e5}});
     h.add("HydraulicTankC", "T", {{"p", 10e5}});
-    h.add("HydraulicTurbulentOrifice", "O", {{"A#Value", kA}, {"C_q#Value", kCq}, {"rho#Value", kRho}});
+    h.add("HydraulicTurbulentOrifice", "O",
+          {{"A#Value", kA}, {"C_q#Value", kCq}, {"rho#Value", kRho}});
     h.connect("S", "P1", "O", "P1");
     h.connect("O", "P2", "T", "P1");
     h.run(0.01, 1e-3);

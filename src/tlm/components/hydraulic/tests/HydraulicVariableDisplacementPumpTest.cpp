@@ -18,8 +18,11 @@ TEST(HydraulicVariableDisplacementPump, DisplacementFlowMinusLeakage) {
         h.add("HydraulicTankC", "Tin", {{"p", 1e5}});
         h.add("HydraulicTankC", "Tout", {{"p", 100e5}});
         h.add("HydraulicVariableDisplacementPump", "P",
-              {{"eps#Value", eps}, {"omega_p#Value", kOmega}, {"D_p#Value", kD},
-               {"K_cp#Value", kKcp}, {"a#Value", 1.0}});
+              {{"eps#Value", eps},
+               {"omega_p#Value", kOmega},
+               {"D_p#Value", kD},
+               {"K_cp#Value", kKcp},
+               {"a#Value", 1.0}});
         h.connect("Tin", "P1", "P", "P1");
         h.connect("P", "P2", "Tout", "P1");
         h.run(0.01, 1e-3);

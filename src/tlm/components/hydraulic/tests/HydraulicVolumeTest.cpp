@@ -22,7 +22,8 @@ void buildCharging(TlmHarness& h, double pS, double Kc, double V, double betaE, 
 } // namespace
 
 // RC charging: V/Beta_e dp/dt = Kc (p_s - p)  =>  p(t) = p_s + (p0 - p_s) exp(-t/tau),
-// tau = V/(Beta_e Kc) = 10 ms. With dt = tau/1000 the TLM volume stays within 0.5 % of it.
+// tau = V/(Beta_e Kc) = 10 ms. With dt = tau/1000 the TLM volume lags the exact curve by about
+// half a step (below 0.07 % of p from t = tau/2 on).
 TEST(HydraulicVolume, ChargesLikeRcCircuit) {
     TlmHarness h;
     const double pS = 100e5, Kc = 1e-10, V = 1e-3, betaE = 1e9, p0 = 5e5;
@@ -36,8 +37,8 @@ TEST(HydraulicVolume, ChargesLikeRcCircuit) {
     EXPECT_REL_NEAR(p2.front(), p0, 1e-15);
     for (std::size_t i = 10; i < t.size(); i += 10) {
         const double exact = pS + (p0 - pS) * std::exp(-t[i] / tau);
-        EXPECT_REL_NEAR(p1[i], exact, 5e-3) << "t = " << t[i];
-        EXPECT_REL_NEAR(p2[i], exact, 5e-3) << "t = " << t[i];
+        EXPECT_REL_NEAR(p1[i], exact, 1e-3) << "t = " << t[i];
+        EXPECT_REL_NEAR(p2[i], exact, 1e-3) << "t = " << t[i];
     }
     // Impedance Zc = Beta_e/V dt/(1 - alpha) with the default alpha = 0.1.
     EXPECT_REL_NEAR(h.last("V#P1#CharImpedance"), betaE / V * (tau / 1000.0) / 0.9, 1e-12);
