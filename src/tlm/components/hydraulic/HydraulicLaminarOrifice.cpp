@@ -1,5 +1,6 @@
 #include "tlm/components/hydraulic/HydraulicLaminarOrifice.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace koppla::tlm {

@@ -17,7 +17,8 @@ void HydraulicVolumeMultiPort::initialize() {
     const std::size_t n = _p1.size();
     if (n == 0) fail("port P1 is not connected");
     if (_V() <= 0.0) fail("V must be positive, got {}", _V());
-    if (_alpha() >= 1.0) fail("alpha must be below 1, got {}", _alpha());
+    if (_betaE() <= 0.0) fail("Beta_e must be positive, got {}", _betaE());
+    if (_alpha() < 0.0 || _alpha() >= 1.0) fail("alpha must be in [0, 1), got {}", _alpha());
     _cNew.assign(n, 0.0);
     const double Zc = impedance(n, _V(), _betaE(), _alpha(), _timestep);
     // Start: p and q of each connection are its start values; c from p = c + Zc*q with the mean.
