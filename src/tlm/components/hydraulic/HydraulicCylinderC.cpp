@@ -148,16 +148,16 @@ void HydraulicCylinderC::step(double time) {
 void HydraulicCylinderC::endStop(double x3, double v3, double me, double sl, double& cxLim,
                                  double& ZxLim) {
     constexpr double a = 0.5;
+    const bool outside = -x3 > sl || -x3 < 0.0;
     double cNew = 0.0;
     ZxLim = 0.0;
-    if (-x3 > sl || -x3 < 0.0) {
+    if (outside) {
         const double Z0 = kWfak * me / _timestep;
         const double overshoot = -x3 > sl ? x3 + sl : x3;
         ZxLim = Z0 / (1.0 - a);
         cNew = Z0 * overshoot / _timestep + ZxLim * v3;
-    } else {
-        _cxLim = 0.0; // inside the stroke the filter forgets
     }
+    if (!outside || !kEndStopFilterMemory) _cxLim = 0.0; // inside the stroke it forgets
     _cxLim = a * _cxLim + (1.0 - a) * cNew;
     cxLim = _cxLim;
 }

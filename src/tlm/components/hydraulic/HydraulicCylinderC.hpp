@@ -12,6 +12,11 @@ public:
     static constexpr std::string_view kTypeName = "HydraulicCylinderC";
     static constexpr double kAlpha = 0.1; // low-pass coefficient of the chamber waves
     static constexpr double kWfak = 0.1;  // stiffness factor of the volume minimum and end stops
+    // The end-stop force wave is low-pass filtered with its value of the previous step (the
+    // design: tlm.md §4). Hopsan keeps that value in an uninitialised local variable; its builds
+    // behave as if it were 0 every step (half the spring force). false reproduces that exactly
+    // (docs/components/HydraulicCylinderC.md).
+    static constexpr bool kEndStopFilterMemory = true;
 
     void initialize() override;
     void step(double time) override;

@@ -2,6 +2,7 @@
 #include "Tolerance.hpp"
 
 #include "tlm/Component.hpp"
+#include "tlm/components/hydraulic/HydraulicCylinderC.hpp"
 
 #include <cmath>
 
@@ -150,8 +151,9 @@ TEST(HydraulicCylinderC, ChamberVolumeIsBoundedBelow) {
 
 // Beyond an end (x > 0 or x < -s_l) a stiff spring-damper acts: Z0 = 0.1 me/dt, its force
 // F = Z0 (overshoot)/dt enters the force wave through a filter c <- c/2 + F/2 that keeps its
-// state between steps, so after k steps outside the wave is F (1 - 2^-k); the damper adds
-// Z0/(1 - 1/2) to the impedance. Equal areas and pressures cancel the hydraulic part.
+// state between steps, so after k steps outside the wave is F (1 - 2^-k) (F/2 every step in
+// Hopsan's memoryless variant); the damper adds Z0/(1 - 1/2) to the impedance. Equal areas and
+// pressures cancel the hydraulic part.
 TEST(HydraulicCylinderC, EndStopSpringWithPersistentFilter) {
     const double A = 1e-3, sl = 1.0, me = 50.0, dt = 1e-4, Bp = 700.0;
     for (const double x0 : {0.002, -sl - 0.003}) {
@@ -164,7 +166,12 @@ TEST(HydraulicCylinderC, EndStopSpringWithPersistentFilter) {
         const double F = Z0 * (x0 > 0.0 ? x0 : x0 + sl) / dt;
         const auto cx = c.h.series("Piston#P1#WaveVariable");
         for (std::size_t k = 1; k < cx.size(); ++k)
-            EXPECT_REL_NEAR(cx[k], F * (1.0 - std::pow(0.5, double(k))), 1e-9) << "x0 = " << x0;
+            EXPECT_REL_NEAR(cx[k],
+                            HydraulicCylinderC::kEndStopFilterMemory
+                                ? F * (1.0 - std::pow(0.5, double(k)))
+                                : 0.5 * F,
+                            1e-9)
+                << "x0 = " << x0 << ", step " << k;
         const double V1 = 3e-4 - A * x0, V2 = 3e-4 + A * (sl + x0);
         EXPECT_REL_NEAR(c.h.last("Piston#P1#CharImpedance"),
                         A * A * (chamberZc(V1, dt) + chamberZc(V2, dt)) + Bp + Z0 / 0.5, 1e-9);
@@ -180,7 +187,8 @@ TEST(HydraulicCylinderC, EndStopCanBeSwitchedOff) {
 }
 
 // A free mass pushed by chamber 1 against the far end comes to rest where the end-stop spring
-// (stiffness 0.1 me/dt^2) balances the hydraulic force: x + s_l = -(p1 A1 - p2 A2) dt^2/(0.1 me).
+// (stiffness k = 0.1 me/dt^2, half that without filter memory) balances the hydraulic force:
+// x + s_l = -(p1 A1 - p2 A2)/k.
 TEST(HydraulicCylinderC, EndStopHoldsTheMassAgainstPressure) {
     const double p1 = 100e5, p2 = 1e5, A1 = 1e-3, A2 = 5e-4, sl = 1.0, m = 100.0, dt = 1e-4;
     CylinderC c(p1, p2, 1e-8, 1e-8,
@@ -190,7 +198,8 @@ TEST(HydraulicCylinderC, EndStopHoldsTheMassAgainstPressure) {
     mass.setValue("m", m);
     c.h.connect("Mass", "P1", "Cyl", "P3");
     c.h.run(0.5, dt);
-    const double penetration = -(p1 * A1 - p2 * A2) * dt * dt / (0.1 * m);
+    const double k = (HydraulicCylinderC::kEndStopFilterMemory ? 0.1 : 0.05) * m / (dt * dt);
+    const double penetration = -(p1 * A1 - p2 * A2) / k;
     EXPECT_REL_NEAR(c.h.last("Mass#P1#Position") + sl, penetration, 1e-6);
     EXPECT_NEAR(c.h.last("Mass#P1#Velocity"), 0.0, 1e-6);
 }
