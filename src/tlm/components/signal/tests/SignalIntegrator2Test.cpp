@@ -28,3 +28,15 @@ TEST(SignalIntegrator2, RampInputGivesAParabola) {
         EXPECT_REL_NEAR(y[i], 0.5 * t * t, 1e-10) << "t = " << t;
     }
 }
+
+// initialize() resets the integrator to the start value of out: a second run repeats the line.
+TEST(SignalIntegrator2, SecondRunStartsAfresh) {
+    TlmHarness h;
+    h.add("SignalIntegrator2", "I", {{"in#Value", 2.0}, {"out#Value", 0.5}});
+    for (int run = 0; run < 2; ++run) {
+        h.run(0.1, 0.01);
+        const auto y = h.series("I#out#Value");
+        for (std::size_t i = 0; i < y.size(); ++i)
+            EXPECT_REL_NEAR(y[i], 0.5 + 0.02 * double(i), 1e-12) << "run " << run;
+    }
+}

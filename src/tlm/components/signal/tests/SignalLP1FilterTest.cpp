@@ -71,3 +71,18 @@ TEST(SignalLP1Filter, BadParametersAreErrors) {
     h.add("SignalLP1Filter", "F", {{"y_min", 1.0}, {"y_max", 0.0}});
     EXPECT_THROW(h.run(0.01, 1e-3), koppla::Error);
 }
+
+// initialize() resets the filter: a second run of the same components repeats y_k = 1 - r^k.
+TEST(SignalLP1Filter, SecondRunStartsAfresh) {
+    const double w = 100.0, dt = 1e-3;
+    TlmHarness h;
+    h.add("SignalLP1Filter", "F", {{"omega", w}, {"in#Value", 1.0}});
+    const double r = tustinRatio(w, dt);
+    for (int run = 0; run < 2; ++run) {
+        h.run(0.02, dt);
+        const auto y = h.series("F#out#Value");
+        EXPECT_EQ(y[0], 0.0) << "run " << run;
+        for (std::size_t k = 1; k < y.size(); ++k)
+            EXPECT_REL_NEAR(1.0 - y[k], std::pow(r, double(k)), 1e-11) << "run " << run;
+    }
+}

@@ -65,3 +65,15 @@ TEST(SignalSRlatch, FractionalSetInput) {
     for (std::size_t k = 0; k < q.size(); ++k)
         EXPECT_REL_NEAR_FLOOR(q[k], 1.0 - std::pow(0.7, double(k)), 1e-12, 1.0) << "k = " << k;
 }
+
+// initialize() resets the state to the start value: a second run repeats Q_k = 1 - 0.7^k.
+TEST(SignalSRlatch, SecondRunStartsAfresh) {
+    TlmHarness h;
+    h.add("SignalSRlatch", "L", {{"setCond#Value", 0.3}});
+    for (int run = 0; run < 2; ++run) {
+        h.run(0.1, 0.01);
+        const auto q = h.series("L#Qstate#Value");
+        for (std::size_t k = 0; k < q.size(); ++k)
+            EXPECT_REL_NEAR_FLOOR(q[k], 1.0 - std::pow(0.7, double(k)), 1e-12, 1.0) << "run " << run;
+    }
+}
