@@ -5,7 +5,7 @@
 namespace koppla::tlm {
 
 void HydraulicCylinderC::configure(Configurator& c) {
-    c.description("Hydraulic cylinder of C-type: two variable volumes, friction, leakage, end stops");
+    c.description("Hydraulic cylinder of C-type: variable volumes, friction, leakage, end stops");
     c.constant("use_sl", "Use end stops (stroke limitation)", "", true, _useEndStops);
     c.powerMultiPort("P1", _p1);
     c.powerMultiPort("P2", _p2);
@@ -31,7 +31,8 @@ void HydraulicCylinderC::initialize() {
     if (_p1.empty()) fail("port P1 is not connected");
     if (_p2.empty()) fail("port P2 is not connected");
     const double A1 = _A1(), A2 = _A2(), sl = _sl(), betaE = _betaE(), cLeak = _cLeak();
-    if (A1 < 0.0 || A2 < 0.0) fail("piston areas must not be negative, got A_1 = {}, A_2 = {}", A1, A2);
+    if (A1 < 0.0 || A2 < 0.0)
+        fail("piston areas must not be negative, got A_1 = {}, A_2 = {}", A1, A2);
     if (betaE <= 0.0) fail("Beta_e must be positive, got {}", betaE);
     if (_V1() < 0.0 || _V2() < 0.0)
         fail("dead volumes must not be negative, got V_1 = {}, V_2 = {}", _V1(), _V2());
@@ -80,7 +81,8 @@ void HydraulicCylinderC::initialize() {
 }
 
 // The chamber as a multiport volume (HydraulicVolumeMultiPort) with the two internal ports:
-// p_mean = (sum of c_k + 2 Zc q_k) / (N + 2), c_k <- alpha c_k + (1 - alpha)(2 p_mean - c_k - 2 Zc q_k).
+// p_mean = (sum of c_k + 2 Zc q_k) / (N + 2),
+// c_k <- alpha c_k + (1 - alpha)(2 p_mean - c_k - 2 Zc q_k).
 void HydraulicCylinderC::stepChamber(Chamber& ch, double V, double qi, double ql, double betaE,
                                      double dt) {
     HydraulicMultiNode& ports = *ch.ports;

@@ -113,8 +113,9 @@ TEST(Hydraulic43Valve, SpoolFollowsSecondOrderStepResponse) {
                 expected = X * (1.0 - (1.0 + w * s) * std::exp(-w * s));
             } else {
                 const double wd = w * std::sqrt(1.0 - d * d);
-                expected = X * (1.0 - std::exp(-d * w * s) *
-                                          (std::cos(wd * s) + d / std::sqrt(1.0 - d * d) * std::sin(wd * s)));
+                const double r = d / std::sqrt(1.0 - d * d);
+                const double decay = std::exp(-d * w * s);
+                expected = X * (1.0 - decay * (std::cos(wd * s) + r * std::sin(wd * s)));
             }
             EXPECT_REL_NEAR_FLOOR(xv[k], expected, 1e-6, X) << "d = " << d << ", t = " << t[k];
         }

@@ -42,7 +42,8 @@ struct CylinderQ {
         h.add("HydraulicTankC", "T1", {{"p", p1}});
         h.add("HydraulicTankC", "T2", {{"p", p2}});
         auto& cyl = h.add("HydraulicCylinderQ", "Cyl",
-                          {{"A_1#Value", kA1}, {"A_2#Value", kA2}, {"m_l", kMass}, {"k_l#Value", 0.0}});
+                          {{"A_1#Value", kA1}, {"A_2#Value", kA2}, {"m_l", kMass},
+                           {"k_l#Value", 0.0}});
         for (const auto& [key, value] : extra) cyl.setValue(key, value);
         auto& load = h.system().add(makeComponent<ForceWaveC>("Load"));
         load.setValue("F", F);
@@ -91,7 +92,8 @@ TEST(HydraulicCylinderQ, ViscousPistonReachesTerminalVelocity) {
     }
     // x = v_inf (t - tau (1 - e^(-t/tau)))
     const double s = t.back() - 0.5 * dt;
-    EXPECT_REL_NEAR(c.h.last("Cyl#P3#Position"), vInf * (s - tau * (1.0 - std::exp(-s / tau))), 1e-4);
+    const double x = vInf * (s - tau * (1.0 - std::exp(-s / tau)));
+    EXPECT_REL_NEAR(c.h.last("Cyl#P3#Position"), x, 1e-4);
 }
 
 // End stops at 0 and s_l: the piston stops there with v = 0 and no flow.
