@@ -222,3 +222,16 @@ TEST(HydraulicCylinderC, RejectsBadParameters) {
     c.piston(-0.5, 0.0, 10.0);
     EXPECT_THROW(c.h.run(0.01, 1e-4), koppla::Error);
 }
+
+// initialize() resets every state (chamber waves, end-stop filter): a second run is identical.
+TEST(HydraulicCylinderC, SecondRunRepeatsTheFirst) {
+    CylinderC c(100e5, 1e5, 1e-8, 1e-8, {{"s_l#Value", 0.2}, {"P3#Position", -0.15}});
+    auto& mass = c.h.system().add(makeComponent<FreeMass>("Mass"));
+    mass.setValue("m", 20.0);
+    c.h.connect("Mass", "P1", "Cyl", "P3");
+    c.h.run(0.1, 1e-4);
+    const auto first = c.h.series("Cyl#P3#WaveVariable");
+    EXPECT_LT(c.h.last("Mass#P1#Position"), -0.2); // it reached the end stop
+    c.h.run(0.1, 1e-4);
+    EXPECT_EQ(c.h.series("Cyl#P3#WaveVariable"), first);
+}

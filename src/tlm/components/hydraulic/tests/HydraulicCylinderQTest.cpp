@@ -132,3 +132,12 @@ TEST(HydraulicCylinderQ, RejectsNonPositiveMass) {
     CylinderQ c(1e5, 1e5, 0.0, 0.0, {{"m_l", 0.0}});
     EXPECT_THROW(c.h.run(0.01, 1e-4), koppla::Error);
 }
+
+// initialize() resets both filters: a second run is identical.
+TEST(HydraulicCylinderQ, SecondRunRepeatsTheFirst) {
+    CylinderQ c(100e5, 1e5, 0.0, 0.0, {{"s_l", 0.01}});
+    c.h.run(0.02, 1e-4);
+    const auto first = c.h.series("Cyl#P3#Position");
+    c.h.run(0.02, 1e-4);
+    EXPECT_EQ(c.h.series("Cyl#P3#Position"), first);
+}

@@ -106,3 +106,12 @@ TEST(HydraulicPressureReliefValve, RejectsBadParameters) {
     Relief b(1e5, 1e5, {{"k_cs", -1.0}});
     EXPECT_THROW(b.h.run(0.01, 1e-4), koppla::Error);
 }
+
+// initialize() resets the opening and the filter: a second run is identical.
+TEST(HydraulicPressureReliefValve, SecondRunRepeatsTheFirst) {
+    Relief v(215e5, 1e5, {{"p_h#Value", 8e5}});
+    v.h.run(0.05, 1e-4);
+    const auto first = v.h.series("V#xv#Value");
+    v.h.run(0.05, 1e-4);
+    EXPECT_EQ(v.h.series("V#xv#Value"), first);
+}
