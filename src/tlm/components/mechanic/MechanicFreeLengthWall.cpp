@@ -15,8 +15,13 @@ void MechanicFreeLengthWall::configure(Configurator& c) {
 }
 
 void MechanicFreeLengthWall::initialize() {
-    if (_B() < 0.0) fail("B must not be negative, got {}", _B());
     const double B = _B();
+    if (B < 0.0) fail("B must not be negative, got {}", B);
+    // Free motion is v = -c / (B + Zc): without damping and impedance it has no finite speed.
+    if (B + _pm1.Zc() <= 0.0)
+        fail("B + Zc must be positive (B = {}, Zc = {}); with B = 0 connect a compliant "
+             "component such as a spring",
+             B, _pm1.Zc());
     const double denX[2] = {0.0, B};
     const double denV[2] = {B, 0.0};
     _filterX.initialize(_timestep, kNum, denX, -_pm1.c(), _pm1.x());

@@ -64,3 +64,10 @@ TEST(MechanicFreeLengthWall, NegativeDampingIsAnError) {
     addPushedWall(h, 1.0, 1.0, 0.0, -1.0, 0.0);
     EXPECT_THROW(h.run(0.01, 1e-3), koppla::Error);
 }
+
+// B = 0 against a force source (Zc = 0) leaves the free speed -c/(B + Zc) undefined.
+TEST(MechanicFreeLengthWall, NoDampingAndNoImpedanceIsAnError) {
+    TlmHarness h;
+    addPushedWall(h, 1.0, 1.0, 0.0, 0.0, 0.0);
+    EXPECT_THROW(h.run(0.01, 1e-3), koppla::Error);
+}

@@ -142,6 +142,24 @@ TEST(MechanicTranslationalMass, CoastsWithStartVelocity) {
     EXPECT_REL_NEAR(h.last("M#P2#Position"), 1.5, 1e-9);
 }
 
+// initialize() resets all state: a second run of the same components repeats the first exactly
+// (mass, spring and fixed point, with the x_max stop reached).
+TEST(MechanicTranslationalMass, SecondRunRepeatsTheFirst) {
+    TlmHarness h;
+    h.add("MechanicForceTransformer", "F1", {{"F#Value", 50.0}, {"P1#Position", 1.0}});
+    h.add("MechanicTranslationalMass", "M", {{"m", 1.0}, {"B#Value", 1.0}, {"x_max#Value", 8e-3}});
+    h.add("MechanicTranslationalSpring", "S", {{"k#Value", 1e4}});
+    h.add("MechanicFixedPosition", "Wall");
+    h.connect("F1", "P1", "M", "P1");
+    h.connect("M", "P2", "S", "P1");
+    h.connect("S", "P2", "Wall", "Pm1");
+    h.run(0.2, 1e-5);
+    const auto x = h.series("M#P1#Position"), f = h.series("Wall#Pm1#Force");
+    h.run(0.2, 1e-5);
+    EXPECT_EQ(h.series("M#P1#Position"), x);
+    EXPECT_EQ(h.series("Wall#Pm1#Force"), f);
+}
+
 TEST(MechanicTranslationalMass, MismatchedStartVelocitiesAreAnError) {
     TlmHarness h;
     h.add("MechanicForceTransformer", "F1", {{"P1#Velocity", 1.0}});
