@@ -46,6 +46,7 @@ void MechanicTranslationalMass::initialize() {
 }
 
 // A perfectly inelastic stop: the mass rests at the limit and both filters restart from there.
+// As in Hopsan the velocity filter restarts with input c1 - c2 (not c1 - c2 - k x2).
 void MechanicTranslationalMass::stopAt(double x2, double u) {
     _filterX.initializeValues(u, x2);
     _filterV.initializeValues(u, 0.0);
