@@ -73,6 +73,9 @@ struct Simulation::Impl {
 
 namespace {
 
+constexpr std::string_view kUnitDelay = "SignalUnitDelay";
+bool isUnitDelay(const Component* c) { return c->typeName() == kUnitDelay; }
+
 bool isInside(const Component* c, const System* s) {
     for (const Component* p = c; p; p = p->parent())
         if (p == s) return true;
@@ -266,12 +269,15 @@ void Simulation::compile() {
             Component* writer = nullptr;
             for (std::size_t id : node.members)
                 if (m.spec(m.ports[id]).role == PortRole::Output) writer = m.ports[id].owner;
-            if (!writer || writer->typeName() == "SignalUnitDelay") continue;
+            if (!writer) continue;
             Component* y = childContaining(s, writer);
             if (!y) continue;
             for (std::size_t id : node.members) {
                 const PortRole role = m.spec(m.ports[id]).role;
                 if (role != PortRole::Input && role != PortRole::ReadMulti) continue;
+                // A unit delay does not wait for its input: it runs first and passes on last
+                // step's value, which is what breaks algebraic loops (Hopsan's sort hint).
+                if (isUnitDelay(m.ports[id].owner)) continue;
                 Component* x = childContaining(s, m.ports[id].owner);
                 if (x && x != y && x->kind() == y->kind()) deps[x].push_back(y);
             }
@@ -326,11 +332,13 @@ void Simulation::compile() {
                 const int lv = level[order[i]];
                 std::size_t j = i;
                 while (j < order.size() && level[order[j]] == lv) ++j;
-                // Types in first-appearance order within the level.
+                // Types in first-appearance order within the level, unit delays first.
                 std::vector<std::string_view> types;
                 for (std::size_t k = i; k < j; ++k)
                     if (std::find(types.begin(), types.end(), order[k]->typeName()) == types.end())
                         types.push_back(order[k]->typeName());
+                std::stable_partition(types.begin(), types.end(),
+                                      [](std::string_view t) { return t == kUnitDelay; });
                 for (auto type : types) {
                     std::unique_ptr<StepGroup> group;
                     for (std::size_t k = i; k < j; ++k) {

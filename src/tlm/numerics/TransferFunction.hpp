@@ -32,6 +32,7 @@ public:
     void setDen(const double den[2]) {
         _ay0 = den[0] * _dt + 2.0 * den[1];
         _ay1 = den[0] * _dt - 2.0 * den[1];
+        _invAy0 = 1.0 / _ay0;
     }
     void setNumDen(const double num[2], const double den[2]) {
         setNum(num);
@@ -48,7 +49,7 @@ public:
         _y = y0;
     }
     double update(double u) {
-        double y = (_bu0 * u + _bu1 * _u1 - _ay1 * _y1) / _ay0;
+        double y = _invAy0 * (_bu0 * u + _bu1 * _u1 - _ay1 * _y1);
         _saturated = true;
         if (y >= _max) y = _max;
         else if (y <= _min) y = _min;
@@ -64,12 +65,14 @@ public:
 
 private:
     double _dt = 0.0, _min = -kHuge, _max = kHuge;
-    double _bu0 = 0.0, _bu1 = 0.0, _ay0 = 1.0, _ay1 = 0.0;
+    double _bu0 = 0.0, _bu1 = 0.0, _ay0 = 1.0, _ay1 = 0.0, _invAy0 = 1.0;
     double _u1 = 0.0, _y1 = 0.0, _y = 0.0;
     bool _saturated = false;
 };
 
-// G(s) = (n0 + n1 s + n2 s^2) / (d0 + d1 s + d2 s^2)
+// G(s) = (n0 + n1 s + n2 s^2) / (d0 + d1 s + d2 s^2). The operation order (n0*T*T, a multiply by
+// the stored reciprocal of the leading coefficient) reproduces Hopsan bit for bit, which matters
+// for long double-integrator runs (Bouncing Ball: 2e6 steps).
 class SecondOrderTransferFunction {
 public:
     // sy0 is the initial slope dy/dt, used to seed y[-2] = y0 - sy0*dt.
@@ -85,16 +88,17 @@ public:
         setNumDen(num, den);
     }
     void setNum(const double num[3]) {
-        const double T = _dt, T2 = _dt * _dt;
-        _b0 = num[0] * T2 + 2.0 * num[1] * T + 4.0 * num[2];
-        _b1 = 2.0 * num[0] * T2 - 8.0 * num[2];
-        _b2 = num[0] * T2 - 2.0 * num[1] * T + 4.0 * num[2];
+        const double T = _dt;
+        _b0 = num[0] * T * T + 2.0 * num[1] * T + 4.0 * num[2];
+        _b1 = 2.0 * num[0] * T * T - 8.0 * num[2];
+        _b2 = num[0] * T * T - 2.0 * num[1] * T + 4.0 * num[2];
     }
     void setDen(const double den[3]) {
-        const double T = _dt, T2 = _dt * _dt;
-        _a0 = den[0] * T2 + 2.0 * den[1] * T + 4.0 * den[2];
-        _a1 = 2.0 * den[0] * T2 - 8.0 * den[2];
-        _a2 = den[0] * T2 - 2.0 * den[1] * T + 4.0 * den[2];
+        const double T = _dt;
+        _a0 = den[0] * T * T + 2.0 * den[1] * T + 4.0 * den[2];
+        _a1 = 2.0 * den[0] * T * T - 8.0 * den[2];
+        _a2 = den[0] * T * T - 2.0 * den[1] * T + 4.0 * den[2];
+        _invA0 = 1.0 / _a0;
     }
     void setNumDen(const double num[3], const double den[3]) {
         setNum(num);
@@ -109,7 +113,7 @@ public:
         _y1 = _y2 = _y = y0;
     }
     double update(double u) {
-        double y = (_b0 * u + _b1 * _u1 + _b2 * _u2 - _a1 * _y1 - _a2 * _y2) / _a0;
+        double y = _invA0 * (_b0 * u + _b1 * _u1 + _b2 * _u2 - _a1 * _y1 - _a2 * _y2);
         _saturated = true;
         if (y >= _max) y = _max;
         else if (y <= _min) y = _min;
@@ -128,7 +132,7 @@ public:
 
 private:
     double _dt = 0.0, _min = -kHuge, _max = kHuge;
-    double _b0 = 0.0, _b1 = 0.0, _b2 = 0.0, _a0 = 1.0, _a1 = 0.0, _a2 = 0.0;
+    double _b0 = 0.0, _b1 = 0.0, _b2 = 0.0, _a0 = 1.0, _a1 = 0.0, _a2 = 0.0, _invA0 = 1.0;
     double _u1 = 0.0, _u2 = 0.0, _y1 = 0.0, _y2 = 0.0, _y = 0.0;
     bool _saturated = false;
 };

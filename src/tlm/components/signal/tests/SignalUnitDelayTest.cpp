@@ -32,9 +32,7 @@ TEST(SignalUnitDelay, ConstantInput) {
 // Hopsan's logged output of the delay in a loop: constant 1 -> add -> delay -> gain 0.5 -> add.
 // Hopsan sorts the delay before its input's writer (its input does not count as a dependency),
 // so out(0) = start value of the add's output node (0) and out(n) = a(n-1) = 2 - 2^-(n-1).
-// koppla's engine currently drops the reader side instead, which gives the same loop dynamics
-// but logs out(n) = a(n); enable this test when the engine sort follows Hopsan's rule.
-TEST(SignalUnitDelay, DISABLED_LoggedOutputInALoopMatchesHopsan) {
+TEST(SignalUnitDelay, LoggedOutputInALoopMatchesHopsan) {
     TlmHarness h;
     h.add("SignalConstant", "C", {{"y#Value", 1.0}});
     h.add("SignalAdd", "A");
