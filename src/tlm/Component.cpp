@@ -168,6 +168,12 @@ std::string Component::fullName() const {
     return prefix + _name;
 }
 
+bool Component::isConnected(std::string_view port) const {
+    const PortSpec* p = _spec.findPort(port);
+    KOPPLA_ASSERT(p != nullptr);
+    return p->connections > 0;
+}
+
 void Component::configureComponent() {
     Configurator c(_spec);
     configure(c);

@@ -54,6 +54,8 @@ struct PortSpec {
     std::array<double, kMaxNodeVariables> startValues{};
     // Bit v set: start value v is not settable (the component writes it itself).
     unsigned disabledStartValues = 0;
+    // Set when the model is compiled: how many connections end at this port.
+    std::size_t connections = 0;
 };
 
 enum class ParameterType { Real, Integer, Boolean, Text };
@@ -172,6 +174,8 @@ public:
     std::optional<std::string> textValue(std::string_view key) const;
 
     double timestep() const { return _timestep; }
+    // True if the compiled model connects something to this port (valid from initialize() on).
+    bool isConnected(std::string_view port) const;
 
     // Runs configure() on a fresh instance and applies parameter defaults. Called by factories.
     void configureComponent();

@@ -141,7 +141,16 @@ void Simulation::compile() {
         return sub;
     };
     for (System* s : m.systems)
-        for (const auto& conn : s->connections()) m.unite(endpoint(s, conn.a), endpoint(s, conn.b));
+        for (const auto& cp : s->components())
+            for (auto& port : cp->spec().ports) port.connections = 0;
+    for (System* s : m.systems) {
+        for (const auto& conn : s->connections()) {
+            m.unite(endpoint(s, conn.a), endpoint(s, conn.b));
+            for (const auto& end : {conn.a, conn.b})
+                if (end.component && !dynamic_cast<System*>(end.component))
+                    ++end.component->spec().ports[end.port].connections;
+        }
+    }
 
     // 3. Nodes: one per class that holds a component port (multiport parents hold none).
     std::unordered_map<std::size_t, std::size_t> nodeOfRoot;

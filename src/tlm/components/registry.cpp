@@ -18,14 +18,12 @@
 #include "tlm/components/hydraulic/HydraulicTurbulentOrifice.hpp"
 #include "tlm/components/hydraulic/HydraulicVariableDisplacementPump.hpp"
 #include "tlm/components/hydraulic/HydraulicVolume.hpp"
-// @includes-hydraulic-basic
 #include "tlm/components/hydraulic/Hydraulic22Valve.hpp"
 #include "tlm/components/hydraulic/Hydraulic33Valve.hpp"
 #include "tlm/components/hydraulic/Hydraulic43Valve.hpp"
 #include "tlm/components/hydraulic/HydraulicCylinderC.hpp"
 #include "tlm/components/hydraulic/HydraulicCylinderQ.hpp"
 #include "tlm/components/hydraulic/HydraulicPressureReliefValve.hpp"
-// @includes-hydraulic-valves
 #include "tlm/components/mechanic/MechanicFixedPosition.hpp"
 #include "tlm/components/mechanic/MechanicForceSensor.hpp"
 #include "tlm/components/mechanic/MechanicForceTransformer.hpp"
@@ -35,7 +33,6 @@
 #include "tlm/components/mechanic/MechanicTranslationalMass.hpp"
 #include "tlm/components/mechanic/MechanicTranslationalSpring.hpp"
 #include "tlm/components/mechanic/MechanicVelocityTransformer.hpp"
-// @includes-mechanic
 #include "tlm/components/signal/SignalSink.hpp"
 #include "tlm/components/signal/SignalStep.hpp"
 #include "tlm/components/signal/SignalConstant.hpp"
@@ -62,7 +59,6 @@
 #include "tlm/components/signal/SignalNot.hpp"
 #include "tlm/components/signal/SignalSRlatch.hpp"
 #include "tlm/components/signal/SignalUnitDelay.hpp"
-// @includes-signal
 
 namespace koppla::tlm {
 
@@ -87,14 +83,12 @@ Registry makeDefaultRegistry() {
     r.add<HydraulicTurbulentOrifice>("Hydraulic");
     r.add<HydraulicVariableDisplacementPump>("Hydraulic");
     r.add<HydraulicVolume>("Hydraulic");
-    // @hydraulic-basic
     r.add<Hydraulic22Valve>("Hydraulic");
     r.add<Hydraulic33Valve>("Hydraulic");
     r.add<Hydraulic43Valve>("Hydraulic");
     r.add<HydraulicCylinderC>("Hydraulic");
     r.add<HydraulicCylinderQ>("Hydraulic");
     r.add<HydraulicPressureReliefValve>("Hydraulic");
-    // @hydraulic-valves
     r.add<MechanicFixedPosition>("Mechanic");
     r.add<MechanicForceSensor>("Mechanic");
     r.add<MechanicForceTransformer>("Mechanic");
@@ -104,7 +98,6 @@ Registry makeDefaultRegistry() {
     r.add<MechanicTranslationalMass>("Mechanic");
     r.add<MechanicTranslationalSpring>("Mechanic");
     r.add<MechanicVelocityTransformer>("Mechanic");
-    // @mechanic
     r.add<SignalSink>("Signal");
     r.add<SignalStep>("Signal");
     r.add<SignalConstant>("Signal");
@@ -131,7 +124,6 @@ Registry makeDefaultRegistry() {
     r.add<SignalNot>("Signal");
     r.add<SignalSRlatch>("Signal");
     r.add<SignalUnitDelay>("Signal");
-    // @signal
     return r;
 }
 

@@ -1,7 +1,5 @@
 #include "tlm/components/mechanic/MechanicVelocityTransformer.hpp"
 
-#include "tlm/System.hpp"
-
 namespace koppla::tlm {
 
 void MechanicVelocityTransformer::configure(Configurator& c) {
@@ -12,21 +10,8 @@ void MechanicVelocityTransformer::configure(Configurator& c) {
     c.constant("m_e", "Equivalent Mass", "kg", 10.0, _me);
 }
 
-// Hopsan's Port::isConnected for a signal input: some connection of the parent system ends here.
-bool MechanicVelocityTransformer::isInputConnected(std::string_view port) const {
-    const System* system = parent();
-    if (!system) return false;
-    const auto& ports = spec().ports;
-    for (const auto& connection : system->connections()) {
-        for (const System::PortRef& end : {connection.a, connection.b}) {
-            if (end.component == this && ports[end.port].name == port) return true;
-        }
-    }
-    return false;
-}
-
 void MechanicVelocityTransformer::initialize() {
-    _xConnected = isInputConnected("x");
+    _xConnected = isConnected("x");
     const double v = _v();
     _position.initialize(_timestep, v, _x());
     _pm1.me() = _me;

@@ -16,7 +16,6 @@ class MechanicVelocityTransformer final : public ComponentOf<MechanicVelocityTra
     void configure(Configurator& c) override;
 
   private:
-    bool isInputConnected(std::string_view port) const;
 
     MechanicNode _pm1;
     SignalIn _v, _x;
