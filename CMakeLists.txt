@@ -38,6 +38,12 @@ set(KOPPLA_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared fol
 include(cmake/KopplaTargets.cmake)
 
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  # The TLM kernels are scalar code. GCC's SLP vectoriser packs some of their locals into vector
+  # stores that scalar loads then read back through the stack; depending on the stack's
+  # alignment (randomised per process) store forwarding fails and the same run took 1.5x longer
+  # in about half of all processes. Loop vectorisation stays on.
+  add_compile_options(-fno-tree-slp-vectorize)
+  add_link_options(-fno-tree-slp-vectorize)
   # Component step() bodies live in their own .cpp; LTO lets the per-type step loops inline them.
   include(CheckIPOSupported)
   check_ipo_supported(RESULT KOPPLA_IPO_SUPPORTED OUTPUT KOPPLA_IPO_MESSAGE)

@@ -4,7 +4,7 @@ file(GLOB KOPPLA_TLM_COMPONENT_SOURCES CONFIGURE_DEPENDS
 
 koppla_add_library(tlm
   SOURCES
-    Node.cpp Component.cpp System.cpp Simulation.cpp Registry.cpp
+    HotMemory.cpp Node.cpp Component.cpp System.cpp Simulation.cpp Registry.cpp
     components/registry.cpp
     ${KOPPLA_TLM_COMPONENT_SOURCES}
   DEPENDS koppla::core)

@@ -4,6 +4,7 @@
 // and the docs. Lifecycle: configure -> (parameters set) -> initialize -> step... -> finalize.
 
 #include "core/Error.hpp"
+#include "tlm/HotMemory.hpp"
 #include "tlm/Node.hpp"
 
 #include <fmt/format.h>
@@ -31,10 +32,10 @@ enum class PortRole {
 };
 std::string_view toString(PortRole role);
 
-using HydraulicMultiNode = std::vector<HydraulicNode>;
-using MechanicMultiNode = std::vector<MechanicNode>;
-using RotationalMultiNode = std::vector<RotationalNode>;
-using SignalMultiIn = std::vector<SignalIn>;
+using HydraulicMultiNode = std::vector<HydraulicNode, hot::Allocator<HydraulicNode>>;
+using MechanicMultiNode = std::vector<MechanicNode, hot::Allocator<MechanicNode>>;
+using RotationalMultiNode = std::vector<RotationalNode, hot::Allocator<RotationalNode>>;
+using SignalMultiIn = std::vector<SignalIn, hot::Allocator<SignalIn>>;
 
 // Where a port's node pointer(s) are written when the model is bound.
 using PortSlot = std::variant<std::monostate, HydraulicNode*, MechanicNode*, RotationalNode*,
@@ -128,12 +129,15 @@ private:
     ComponentSpec& _spec;
 };
 
-class StepGroup;
 class System;
+using StepFunction = void (*)(Component*, double);
 
 class Component {
 public:
     virtual ~Component() = default;
+    // Component objects live in hot memory, next to each other (see HotMemory.hpp).
+    static void* operator new(std::size_t bytes) { return hot::allocate(bytes); }
+    static void operator delete(void* p) noexcept { hot::deallocate(p); }
     Component(const Component&) = delete;
     Component& operator=(const Component&) = delete;
 
@@ -146,8 +150,9 @@ public:
     virtual void step(double time) = 0;
     virtual void finalize() {}
 
-    // A group that steps every component of this concrete type without virtual calls.
-    virtual std::unique_ptr<StepGroup> makeStepGroup() const = 0;
+
+    // The non-virtual step function of this concrete type (for the engine's step lists).
+    virtual StepFunction stepFunction() const = 0;
 
     const std::string& name() const { return _name; }
     void setName(std::string name) { _name = std::move(name); }
@@ -204,27 +209,17 @@ private:
     bool _disabled = false;
 };
 
-// Steps a contiguous list of components of one concrete type.
-class StepGroup {
-public:
-    virtual ~StepGroup() = default;
-    virtual void add(Component* component) = 0;
-    virtual void step(double time) = 0;
-    virtual std::size_t size() const = 0;
+// One entry of a system's step list: a plain function that steps one component of a known
+// concrete type (the call is direct, and inlined where the optimiser sees fit).
+struct StepCall {
+    StepFunction step;
+    Component* component;
 };
 
 template <class T>
-class TypedStepGroup final : public StepGroup {
-public:
-    void add(Component* component) override { _items.push_back(static_cast<T*>(component)); }
-    void step(double time) override {
-        for (T* item : _items) item->T::step(time); // qualified: no virtual dispatch
-    }
-    std::size_t size() const override { return _items.size(); }
-
-private:
-    std::vector<T*> _items;
-};
+void stepComponent(Component* component, double time) {
+    static_cast<T*>(component)->T::step(time); // qualified: no virtual dispatch
+}
 
 // Base for library components: `class HydraulicVolume final : public ComponentOf<HydraulicVolume,
 // Kind::C>` with `static constexpr std::string_view kTypeName = "HydraulicVolume";`.
@@ -233,9 +228,7 @@ class ComponentOf : public Component {
 public:
     Kind kind() const final { return K; }
     std::string_view typeName() const final { return Derived::kTypeName; }
-    std::unique_ptr<StepGroup> makeStepGroup() const final {
-        return std::make_unique<TypedStepGroup<Derived>>();
-    }
+    StepFunction stepFunction() const final { return &stepComponent<Derived>; }
 };
 
 // Creates and configures a component of type T (tests and factories).

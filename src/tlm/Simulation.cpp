@@ -219,7 +219,7 @@ void Simulation::compile() {
         const auto& info = nodeTypeInfo(node.type);
         std::copy(info.defaults.begin(), info.defaults.end(), _nodeData.begin() + long(node.offset));
     }
-    _initialNodeData = _nodeData;
+    _initialNodeData.assign(_nodeData.begin(), _nodeData.end());
 
     // 6. Subsystem kinds: those of the power ports behind their system ports (post-order).
     for (auto it = m.systems.rbegin(); it != m.systems.rend(); ++it) {
@@ -264,9 +264,10 @@ void Simulation::compile() {
     }
 
     // 8. Step order per system: S, C, Q, each sorted by signal dependencies into levels; within a
-    //    level the components are grouped by type so that a phase is a few tight loops.
+    //    level the components are ordered by type, so a step is one flat list of direct calls.
     for (System* s : m.systems) {
         s->_initOrder.clear();
+        s->_steps.clear();
         std::vector<Component*> children;
         for (const auto& c : s->components())
             if (!c->disabled()) children.push_back(c.get());
@@ -335,29 +336,24 @@ void Simulation::compile() {
             }
             std::stable_sort(order.begin(), order.end(),
                              [&](Component* a, Component* b) { return level[a] < level[b]; });
-            System::Phase& phase = kind == Kind::S ? s->_s : kind == Kind::C ? s->_c : s->_q;
-            phase.groups.clear();
+            // Within a level, components of one type run one after another (a tight sequence of
+            // calls to the same function), types in first-appearance order, unit delays first.
             for (std::size_t i = 0; i < order.size();) {
                 const int lv = level[order[i]];
                 std::size_t j = i;
                 while (j < order.size() && level[order[j]] == lv) ++j;
-                // Types in first-appearance order within the level, unit delays first.
                 std::vector<std::string_view> types;
                 for (std::size_t k = i; k < j; ++k)
                     if (std::find(types.begin(), types.end(), order[k]->typeName()) == types.end())
                         types.push_back(order[k]->typeName());
                 std::stable_partition(types.begin(), types.end(),
                                       [](std::string_view t) { return t == kUnitDelay; });
-                for (auto type : types) {
-                    std::unique_ptr<StepGroup> group;
-                    for (std::size_t k = i; k < j; ++k) {
-                        if (order[k]->typeName() != type) continue;
-                        if (!group) group = order[k]->makeStepGroup();
-                        group->add(order[k]);
-                        s->_initOrder.push_back(order[k]);
-                    }
-                    phase.groups.push_back(std::move(group));
-                }
+                for (auto type : types)
+                    for (std::size_t k = i; k < j; ++k)
+                        if (order[k]->typeName() == type) {
+                            s->_steps.push_back({order[k]->stepFunction(), order[k]});
+                            s->_initOrder.push_back(order[k]);
+                        }
                 i = j;
             }
         }
@@ -461,7 +457,7 @@ void Simulation::compile() {
 
 void Simulation::initialize() {
     Impl& m = *_impl;
-    _nodeData = _initialNodeData;
+    std::copy(_initialNodeData.begin(), _initialNodeData.end(), _nodeData.begin());
     _time = _settings.startTime;
     _stepsTaken = 0;
     _logCount = 0;
@@ -511,19 +507,30 @@ void Simulation::logSample() {
 
 void Simulation::run(const ProgressCallback& progress) {
     KOPPLA_ASSERT(_initialized);
+    constexpr std::size_t kNever = std::numeric_limits<std::size_t>::max();
     const double dt = _settings.timestep;
-    const std::size_t chunk = std::max<std::size_t>(1, _stepCount / 200);
-    std::size_t nextLog = _logCount < _logSteps.size() ? _logSteps[_logCount] : std::numeric_limits<std::size_t>::max();
+    const std::size_t chunk = progress ? std::max<std::size_t>(1, _stepCount / 200) : kNever;
+    std::size_t nextLog = _logCount < _logSteps.size() ? _logSteps[_logCount] : kNever;
+    std::size_t nextProgress = _stepsTaken + chunk;
+    double time = _time;
     for (std::size_t i = _stepsTaken + 1; i <= _stepCount; ++i) {
-        _time += dt; // accumulated like Hopsan's mTime
-        _model.stepInner(_time);
-        _stepsTaken = i;
-        if (i == nextLog) {
-            logSample();
-            nextLog = _logCount < _logSteps.size() ? _logSteps[_logCount] : std::numeric_limits<std::size_t>::max();
+        time += dt; // accumulated like Hopsan's mTime
+        _model.stepInner(time);
+        if (i == nextLog || i == nextProgress) {
+            _stepsTaken = i;
+            _time = time;
+            if (i == nextLog) {
+                logSample();
+                nextLog = _logCount < _logSteps.size() ? _logSteps[_logCount] : kNever;
+            }
+            if (i == nextProgress) {
+                progress(double(i) / double(_stepCount));
+                nextProgress += chunk;
+            }
         }
-        if (progress && i % chunk == 0) progress(double(i) / double(_stepCount));
     }
+    _stepsTaken = std::max(_stepsTaken, _stepCount);
+    _time = time;
 }
 
 void Simulation::finalize() {

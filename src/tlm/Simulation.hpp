@@ -76,7 +76,7 @@ private:
     System& _model;
     SimulationSettings _settings;
     Logger _logger;
-    std::vector<double> _nodeData;
+    std::vector<double, hot::Allocator<double>> _nodeData;
     std::vector<double> _initialNodeData; // node defaults, before start values
     std::vector<LoggedVariable> _variables;
     std::vector<std::size_t> _logSteps; // step numbers to log (Hopsan's mLogTheseTimeSteps)

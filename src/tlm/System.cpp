@@ -14,10 +14,6 @@ void System::step(double time) {
     }
 }
 
-std::unique_ptr<StepGroup> System::makeStepGroup() const {
-    return std::make_unique<TypedStepGroup<System>>();
-}
-
 Component& System::add(std::unique_ptr<Component> component) {
     KOPPLA_ASSERT(component != nullptr);
     KOPPLA_CHECK(!component->name().empty(), "system '{}': a component without a name", name());

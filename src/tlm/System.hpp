@@ -23,7 +23,7 @@ public:
     Kind kind() const override { return _kind; }
     std::string_view typeName() const override { return kTypeName; }
     void step(double time) override;
-    std::unique_ptr<StepGroup> makeStepGroup() const override;
+    StepFunction stepFunction() const override { return &stepComponent<System>; }
 
     // --- building -----------------------------------------------------------------------------
     // Adds a component (already configured); its name must be unique in this system.
@@ -64,16 +64,9 @@ private:
     friend class Simulation;
     PortRef resolve(std::string_view component, std::string_view port) const;
 
-    struct Phase {
-        std::vector<std::unique_ptr<StepGroup>> groups;
-        void step(double time) const {
-            for (const auto& g : groups) g->step(time);
-        }
-    };
+    // One step of this system: S, then C, then Q components, in one flat list.
     void stepInner(double time) const {
-        _s.step(time);
-        _c.step(time);
-        _q.step(time);
+        for (const StepCall& call : _steps) call.step(call.component, time);
     }
 
     std::vector<std::unique_ptr<Component>> _components;
@@ -84,7 +77,7 @@ private:
 
     // Compiled by Simulation.
     Kind _kind = Kind::S;
-    Phase _s, _c, _q;
+    HotVector<StepCall> _steps;
     std::vector<Component*> _initOrder; // S, then C, then Q, each sorted
     double _time = 0.0;
 };

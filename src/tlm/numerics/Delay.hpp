@@ -1,6 +1,8 @@
 #pragma once
 // A fixed delay of N >= 1 steps as a ring buffer (allocated once, in initialize()).
 
+#include "tlm/HotMemory.hpp"
+
 #include <cstddef>
 #include <vector>
 
@@ -28,7 +30,7 @@ public:
     std::size_t size() const { return _buffer.size(); }
 
 private:
-    std::vector<double> _buffer{0.0};
+    HotVector<double> _buffer{0.0};
     std::size_t _oldest = 0;
 };
 

@@ -26,7 +26,7 @@ private:
     // State of one line end.
     struct End {
         HydraulicNode node;
-        std::vector<double> sent;            // waves sent into the line, one per step
+        HotVector<double> sent;            // waves sent into the line, one per step
         FirstOrderTransferFunction friction; // (1 + s/W2)/(1 + s/W1) on the arriving wave
         FirstOrderTransferFunction wall;     // (1 + s/W4)/(1 + s/W3) after it
         double R = 0.0;                      // linearised resistance (averaged over two steps)

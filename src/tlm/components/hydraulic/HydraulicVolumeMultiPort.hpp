@@ -22,7 +22,7 @@ private:
     HydraulicMultiNode _p1;
     SignalIn _V, _betaE, _alpha;
     double _pHigh = 2e7;
-    std::vector<double> _cNew;
+    HotVector<double> _cNew;
 };
 
 } // namespace koppla::tlm
