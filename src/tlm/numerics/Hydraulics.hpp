@@ -9,6 +9,8 @@ namespace koppla::tlm {
 // Flow from port 1 to port 2 through a turbulent restriction q = Ks sign(dp) sqrt(|dp|) between
 // two TLM ports (p1 = c1 - Zc1 q, p2 = c2 + Zc2 q): the closed-form root.
 inline double turbulentFlow(double Ks, double c1, double c2, double Zc1, double Zc2) {
+    // A closed restriction: the formulas below give exactly +0 (c1 >= c2) or -0; skip the root.
+    if (Ks == 0.0) return c1 >= c2 ? 0.0 : -0.0;
     const double Zs = Zc1 + Zc2;
     const double h = 0.25 * Zs * Zs * Ks * Ks;
     if (c1 > c2) return Ks * (std::sqrt(c1 - c2 + h) - 0.5 * Ks * Zs);

@@ -1,5 +1,7 @@
 #include "tlm/components/hydraulic/HydraulicVolumeMultiPort.hpp"
 
+#include <cmath>
+
 namespace koppla::tlm {
 
 void HydraulicVolumeMultiPort::configure(Configurator& c) {
@@ -19,7 +21,7 @@ void HydraulicVolumeMultiPort::initialize() {
     if (_V() <= 0.0) fail("V must be positive, got {}", _V());
     if (_betaE() <= 0.0) fail("Beta_e must be positive, got {}", _betaE());
     if (_alpha() < 0.0 || _alpha() >= 1.0) fail("alpha must be in [0, 1), got {}", _alpha());
-    _cNew.assign(n, 0.0);
+    _lastV = _lastBetaE = _lastAlpha = std::nan("");
     const double Zc = impedance(n, _V(), _betaE(), _alpha(), _timestep);
     // Start: p and q of each connection are its start values; c from p = c + Zc*q with the mean.
     double pTot = 0.0;
@@ -32,20 +34,22 @@ void HydraulicVolumeMultiPort::initialize() {
 }
 
 void HydraulicVolumeMultiPort::step(double) {
-    const std::size_t n = _p1.size();
-    const double alpha = _alpha();
-    const double Zc = impedance(n, _V(), _betaE(), alpha, _timestep);
+    const double V = _V(), betaE = _betaE(), alpha = _alpha();
+    if (V != _lastV || betaE != _lastBetaE || alpha != _lastAlpha) {
+        _Zc = impedance(_p1.size(), V, betaE, alpha, _timestep);
+        _lastV = V;
+        _lastBetaE = betaE;
+        _lastAlpha = alpha;
+    }
+    const double Zc = _Zc;
     double cTot = 0.0;
     for (const auto& node : _p1) cTot += node.c() + 2.0 * Zc * node.q();
-    const double pMean = cTot / double(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const auto& node = _p1[i];
+    const double pMean = cTot / double(_p1.size());
+    // Each port's new wave depends only on its own c, q and the mean: write it in place.
+    for (const auto& node : _p1) {
         const double c0 = 2.0 * pMean - node.c() - 2.0 * Zc * node.q();
-        _cNew[i] = alpha * node.c() + (1.0 - alpha) * c0;
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-        _p1[i].Zc() = Zc;
-        _p1[i].c() = _cNew[i];
+        node.c() = alpha * node.c() + (1.0 - alpha) * c0;
+        node.Zc() = Zc;
     }
 }
 

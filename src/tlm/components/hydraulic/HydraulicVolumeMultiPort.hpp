@@ -22,7 +22,8 @@ private:
     HydraulicMultiNode _p1;
     SignalIn _V, _betaE, _alpha;
     double _pHigh = 2e7;
-    HotVector<double> _cNew;
+    // The impedance, recomputed only when V, Beta_e or alpha change.
+    double _Zc = 0.0, _lastV = 0.0, _lastBetaE = 0.0, _lastAlpha = 0.0;
 };
 
 } // namespace koppla::tlm
