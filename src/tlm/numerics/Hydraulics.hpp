@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace koppla::tlm {
 
@@ -16,6 +17,23 @@ inline double turbulentFlow(double Ks, double c1, double c2, double Zc1, double 
     if (c1 > c2) return Ks * (std::sqrt(c1 - c2 + h) - 0.5 * Ks * Zs);
     return Ks * (0.5 * Ks * Zs - std::sqrt(c2 - c1 + h));
 }
+
+// sqrt(2/rho) of the orifice equation, recomputed only when rho changes (it is constant in almost
+// every model, and a division plus a root per step is a good part of a valve's cost).
+class FlowRoot {
+public:
+    double operator()(double rho) {
+        if (rho != _rho) {
+            _rho = rho;
+            _root = std::sqrt(2.0 / rho);
+        }
+        return _root;
+    }
+
+private:
+    double _rho = std::numeric_limits<double>::quiet_NaN();
+    double _root = 0.0;
+};
 
 inline double limit(double x, double lo, double hi) { return x > hi ? hi : (x < lo ? lo : x); }
 

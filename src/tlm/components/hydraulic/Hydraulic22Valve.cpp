@@ -40,7 +40,7 @@ void Hydraulic22Valve::initialize() {
 void Hydraulic22Valve::step(double) {
     const double xv = _spool.update(limit(_in(), 0.0, _xvMax()));
     // Ks = Cq f pi d xv sqrt(2/rho): no overlap.
-    const double K = _Cq() * _f() * std::numbers::pi * _d() * xv * std::sqrt(2.0 / _rho());
+    const double K = _Cq() * _f() * std::numbers::pi * _d() * xv * _flowRoot(_rho());
 
     double cp = _pp.c(), Zcp = _pp.Zc(), ca = _pa.c(), Zca = _pa.Zc();
     double qa = turbulentFlow(K, cp, ca, Zcp, Zca);

@@ -53,7 +53,7 @@ void Hydraulic33Valve::step(double) {
     const double xv = _spool.update(limit(_in(), -xvMax, xvMax));
 
     // Openings past each overlap; Ks = Cq f pi d x sqrt(2/rho).
-    const double Cq = _Cq(), d = _d(), root = std::sqrt(2.0 / _rho());
+    const double Cq = _Cq(), d = _d(), root = _flowRoot(_rho());
     constexpr double pi = std::numbers::pi;
     const double kPA = Cq * _fPA() * pi * d * std::max(xv - _xPA(), 0.0) * root;
     const double kAT = Cq * _fAT() * pi * d * std::max(-xv - _xAT(), 0.0) * root;

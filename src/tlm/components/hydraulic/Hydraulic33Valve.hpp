@@ -1,5 +1,6 @@
 #pragma once
 #include "tlm/Component.hpp"
+#include "tlm/numerics/Hydraulics.hpp"
 #include "tlm/numerics/TransferFunction.hpp"
 
 namespace koppla::tlm {
@@ -21,6 +22,7 @@ private:
     SignalOut _xv;
     double _omegaH = 100.0, _deltaH = 1.0;
     SecondOrderTransferFunction _spool;
+    FlowRoot _flowRoot;
 };
 
 } // namespace koppla::tlm

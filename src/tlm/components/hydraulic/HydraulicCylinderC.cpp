@@ -1,6 +1,7 @@
 #include "tlm/components/hydraulic/HydraulicCylinderC.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace koppla::tlm {
 
@@ -28,6 +29,7 @@ double HydraulicCylinderC::chamberImpedance(std::size_t n, double betaE, double 
 }
 
 void HydraulicCylinderC::initialize() {
+    _vMinKey.fill(std::numeric_limits<double>::quiet_NaN()); // V_min also depends on the step
     if (_p1.empty()) fail("port P1 is not connected");
     if (_p2.empty()) fail("port P2 is not connected");
     const double A1 = _A1(), A2 = _A2(), sl = _sl(), betaE = _betaE(), cLeak = _cLeak();
@@ -124,8 +126,12 @@ void HydraulicCylinderC::step(double time) {
     const double qLeak = cLeak * (_ch1.cl - _ch2.cl) / (1.0 + cLeak * (_ch1.Zc + _ch2.Zc));
     // Piston inflows and volumes, bounded below for stability: V_min = betaE dt^2 A^2 / (wfak me).
     const double qi1 = v3 * A1, qi2 = -v3 * A2;
-    const double V1min = betaE * dt * dt * A1 * A1 / (kWfak * me);
-    const double V2min = betaE * dt * dt * A2 * A2 / (kWfak * me);
+    if (betaE != _vMinKey[0] || A1 != _vMinKey[1] || A2 != _vMinKey[2] || me != _vMinKey[3]) {
+        _V1min = betaE * dt * dt * A1 * A1 / (kWfak * me);
+        _V2min = betaE * dt * dt * A2 * A2 / (kWfak * me);
+        _vMinKey = {betaE, A1, A2, me};
+    }
+    const double V1min = _V1min, V2min = _V2min;
     const double V1 = std::max(_V1() - A1 * x3, V1min);
     const double V2 = std::max(_V2() + A2 * (sl + x3), V2min);
     stepChamber(_ch1, V1, qi1, -qLeak, betaE, dt);

@@ -1,6 +1,8 @@
 #pragma once
 #include "tlm/Component.hpp"
 
+#include <array>
+
 namespace koppla::tlm {
 
 // C-type cylinder: each chamber is a TLM junction of its external connections (multiports P1,
@@ -45,6 +47,9 @@ private:
     bool _useEndStops = true;
     Chamber _ch1, _ch2;
     double _cxLim = 0.0; // filtered end-stop force wave, kept between steps
+    // Minimum chamber volumes, recomputed only when Beta_e, the areas or me change.
+    double _V1min = 0.0, _V2min = 0.0;
+    std::array<double, 4> _vMinKey{};
 };
 
 } // namespace koppla::tlm

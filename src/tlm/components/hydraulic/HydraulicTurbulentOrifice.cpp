@@ -23,7 +23,7 @@ void HydraulicTurbulentOrifice::initialize() {
 
 void HydraulicTurbulentOrifice::step(double) {
     double c1 = _p1.c(), Zc1 = _p1.Zc(), c2 = _p2.c(), Zc2 = _p2.Zc();
-    const double Ks = _Cq() * std::fabs(_A()) * std::sqrt(2.0 / _rho());
+    const double Ks = _Cq() * std::fabs(_A()) * _flowRoot(_rho());
     double q2 = turbulentFlow(Ks, c1, c2, Zc1, Zc2);
     double p1 = c1 - Zc1 * q2;
     double p2 = c2 + Zc2 * q2;

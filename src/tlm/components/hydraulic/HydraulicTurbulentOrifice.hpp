@@ -1,5 +1,6 @@
 #pragma once
 #include "tlm/Component.hpp"
+#include "tlm/numerics/Hydraulics.hpp"
 
 namespace koppla::tlm {
 
@@ -17,6 +18,7 @@ protected:
 private:
     HydraulicNode _p1, _p2;
     SignalIn _A, _Cq, _rho;
+    FlowRoot _flowRoot;
 };
 
 } // namespace koppla::tlm
