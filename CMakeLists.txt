@@ -44,6 +44,10 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   # in about half of all processes. Loop vectorisation stays on.
   add_compile_options(-fno-tree-slp-vectorize)
   add_link_options(-fno-tree-slp-vectorize)
+  # sqrt without the errno branch, and floating-point code that may be speculated; neither
+  # changes a single result bit (no -ffast-math: results stay bit-identical to Hopsan's).
+  add_compile_options(-fno-math-errno -fno-trapping-math)
+  add_link_options(-fno-math-errno -fno-trapping-math)
   # Component step() bodies live in their own .cpp; LTO lets the per-type step loops inline them.
   include(CheckIPOSupported)
   check_ipo_supported(RESULT KOPPLA_IPO_SUPPORTED OUTPUT KOPPLA_IPO_MESSAGE)
