@@ -1,5 +1,5 @@
 // TLM engine throughput: nanoseconds per component-step on Hopsan's Position Servo example and on a
-// generated model of 103 components. Run: build/release/benchmarks/koppla_tlm_benchmark
+// generated model of 104 components. Run: build/release/benchmarks/koppla_tlm_benchmark
 // (`--write-model FILE` writes the generated model, e.g. to run the same file in Hopsan).
 
 #include "GeneratedModel.hpp"
