@@ -41,7 +41,7 @@ void HydraulicPressureReliefValve::initialize() {
 void HydraulicPressureReliefValve::step(double) {
     // The characteristic uses the pressures of the previous step.
     const double p1Old = _p1.p(), p2Old = _p2.p();
-    double c1 = _p1.c(), Zc1 = _p1.Zc(), c2 = _p2.c(), Zc2 = _p2.Zc();
+    const double c1 = _p1.c(), Zc1 = _p1.Zc(), Zc2 = _p2.Zc();
     const double pMax = _pMax(), pH = _pH(), tao = _tao();
     const double Zs = Zc1 + Zc2;
 
@@ -65,24 +65,11 @@ void HydraulicPressureReliefValve::step(double) {
     _spool.setNumDen(num, den);
     const double x0 = _spool.update(xsh);
 
-    double q2 = turbulentFlow(x0, c1, c2, Zc1, Zc2);
-    double p1 = c1 - Zc1 * q2;
-    double p2 = c2 + Zc2 * q2;
-    if (p1 < 0.0 || p2 < 0.0) {
-        // Cavitation: the cavitating side is held at p = 0 (c = Zc = 0) and the flow solved again
-        // with the same opening.
-        if (p1 < 0.0) c1 = Zc1 = 0.0;
-        if (p2 < 0.0) c2 = Zc2 = 0.0;
-        q2 = turbulentFlow(x0, c1, c2, Zc1, Zc2);
-        p1 = std::max(c1 - Zc1 * q2, 0.0);
-        p2 = std::max(c2 + Zc2 * q2, 0.0);
-    }
+    // The flow through the opening x0 (its flow coefficient), with the same opening if cavitating.
+    solveRestriction(_p1, _p2, [x0](double a, double b, double Za, double Zb) {
+        return turbulentFlow(x0, a, b, Za, Zb);
+    });
     _x0Prev = x0;
-
-    _p1.p() = p1;
-    _p1.q() = -q2;
-    _p2.p() = p2;
-    _p2.q() = q2;
     _xv.set(x0);
 }
 

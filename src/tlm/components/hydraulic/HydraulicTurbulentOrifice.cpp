@@ -22,23 +22,10 @@ void HydraulicTurbulentOrifice::initialize() {
 }
 
 void HydraulicTurbulentOrifice::step(double) {
-    double c1 = _p1.c(), Zc1 = _p1.Zc(), c2 = _p2.c(), Zc2 = _p2.Zc();
     const double Ks = _Cq() * std::fabs(_A()) * _flowRoot(_rho());
-    double q2 = turbulentFlow(Ks, c1, c2, Zc1, Zc2);
-    double p1 = c1 - Zc1 * q2;
-    double p2 = c2 + Zc2 * q2;
-    if (p1 < 0.0 || p2 < 0.0) {
-        // Cavitation: a port below zero pressure is held at p = 0 (c = Zc = 0), q solved again.
-        if (p1 < 0.0) c1 = Zc1 = 0.0;
-        if (p2 < 0.0) c2 = Zc2 = 0.0;
-        q2 = turbulentFlow(Ks, c1, c2, Zc1, Zc2);
-        p1 = std::max(c1 - Zc1 * q2, 0.0);
-        p2 = std::max(c2 + Zc2 * q2, 0.0);
-    }
-    _p1.p() = p1;
-    _p1.q() = -q2;
-    _p2.p() = p2;
-    _p2.q() = q2;
+    solveRestriction(_p1, _p2, [Ks](double c1, double c2, double Zc1, double Zc2) {
+        return turbulentFlow(Ks, c1, c2, Zc1, Zc2);
+    });
 }
 
 } // namespace koppla::tlm
