@@ -27,18 +27,13 @@ void Hydraulic22Valve::initialize() {
     if (_deltaH < 0.0) fail("delta_h must not be negative, got {}", _deltaH);
     if (_rho() <= 0.0) fail("rho must be positive, got {}", _rho());
     if (_xvMax() < 0.0) fail("x_vmax must not be negative, got {}", _xvMax());
-    // xv = in / (s^2/wh^2 + 2 dh/wh s + 1), clamped to [0, x_vmax].
-    const double num[3] = {1.0, 0.0, 0.0};
-    const double den[3] = {1.0, 2.0 * _deltaH / _omegaH, 1.0 / (_omegaH * _omegaH)};
-    const double xvMax = _xvMax();
-    const double xv0 = limit(_xv.get(), 0.0, xvMax);
-    _spool.initialize(_timestep, num, den, xv0, xv0, 0.0, xvMax);
+    _spool.initialize(_timestep, _omegaH, _deltaH, _xv.get(), 0.0, _xvMax()); // opens one way
     // Hopsan's 2/2 valve already takes one step here (spool and flow): kept for equal results.
     step(_startTime);
 }
 
 void Hydraulic22Valve::step(double) {
-    const double xv = _spool.update(limit(_in(), 0.0, _xvMax()));
+    const double xv = _spool.update(_in(), 0.0, _xvMax());
     // Ks = Cq f pi d xv sqrt(2/rho): no overlap.
     const double K = _Cq() * _f() * std::numbers::pi * _d() * xv * _flowRoot(_rho());
 

@@ -40,17 +40,12 @@ void Hydraulic33Valve::initialize() {
     if (_deltaH < 0.0) fail("delta_h must not be negative, got {}", _deltaH);
     if (_rho() <= 0.0) fail("rho must be positive, got {}", _rho());
     if (_xvMax() < 0.0) fail("x_vmax must not be negative, got {}", _xvMax());
-    // xv = in / (s^2/wh^2 + 2 dh/wh s + 1), clamped to +-x_vmax.
-    const double num[3] = {1.0, 0.0, 0.0};
-    const double den[3] = {1.0, 2.0 * _deltaH / _omegaH, 1.0 / (_omegaH * _omegaH)};
-    const double xvMax = _xvMax();
-    const double xv0 = limit(_xv.get(), -xvMax, xvMax);
-    _spool.initialize(_timestep, num, den, xv0, xv0, -xvMax, xvMax);
+    _spool.initialize(_timestep, _omegaH, _deltaH, _xv.get(), -_xvMax(), _xvMax());
 }
 
 void Hydraulic33Valve::step(double) {
     const double xvMax = _xvMax();
-    const double xv = _spool.update(limit(_in(), -xvMax, xvMax));
+    const double xv = _spool.update(_in(), -xvMax, xvMax);
 
     // Openings past each overlap; Ks = Cq f pi d x sqrt(2/rho).
     const double Cq = _Cq(), d = _d(), root = _flowRoot(_rho());

@@ -1,5 +1,6 @@
 #pragma once
 #include "tlm/Component.hpp"
+#include "tlm/components/hydraulic/ValveSpool.hpp"
 #include "tlm/numerics/Hydraulics.hpp"
 #include "tlm/numerics/TransferFunction.hpp"
 
@@ -21,7 +22,7 @@ private:
     SignalIn _in, _Cq, _rho, _d, _fPA, _fPB, _fAT, _fBT, _xPA, _xPB, _xAT, _xBT, _xvMax;
     SignalOut _xv;
     double _omegaH = 100.0, _deltaH = 1.0;
-    SecondOrderTransferFunction _spool;
+    ValveSpool _spool;
     FlowRoot _flowRoot;
 };
 
