@@ -64,3 +64,8 @@ foreach(case IN ITEMS
   koppla_cli_test(hopsan_validation.${stem} 0 CMD system validate "${KOPPLA_VALIDATION}/${case}"
     OUT_REGEX "all variables pass")
 endforeach()
+
+# The percussion unit's models against the paper's facts.
+koppla_add_test(koppla_percussion_tests
+  SOURCES PercussionModelTest.cpp
+  DEPENDS koppla::hmf koppla_test_support)
