@@ -1,6 +1,7 @@
 #include "tlm/System.hpp"
 
 #include <algorithm>
+#include <optional>
 
 namespace koppla::tlm {
 
@@ -75,6 +76,20 @@ void System::connect(std::string_view component1, std::string_view port1,
     const PortRef b = resolve(component2, port2);
     KOPPLA_CHECK(a.component != b.component || a.port != b.port,
                  "system '{}': port {}.{} connected to itself", fullName(), component1, port1);
+    // A read port on a multiport would read a node of its own that nothing writes (Hopsan refuses
+    // it too): sensors connect to the other component's port.
+    auto role = [](const PortRef& r) -> std::optional<PortRole> {
+        if (!r.component || dynamic_cast<const System*>(r.component)) return std::nullopt;
+        return r.component->spec().ports[r.port].role;
+    };
+    const auto ra = role(a), rb = role(b);
+    const bool readA = ra == PortRole::Read || ra == PortRole::ReadMulti;
+    const bool readB = rb == PortRole::Read || rb == PortRole::ReadMulti;
+    KOPPLA_CHECK(!((readA && rb == PortRole::PowerMulti) || (readB && ra == PortRole::PowerMulti)),
+                 "system '{}': read port {}#{} connected to the multiport {}#{}: connect it to the "
+                 "port of the component at the other end instead",
+                 fullName(), readA ? component1 : component2, readA ? port1 : port2,
+                 readA ? component2 : component1, readA ? port2 : port1);
     _connections.push_back({a, b});
 }
 

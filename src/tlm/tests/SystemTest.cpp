@@ -186,3 +186,15 @@ TEST(System, UnknownParameterIsAnError) {
 TEST(System, UnknownTypeIsAnError) {
     EXPECT_THROW(defaultRegistry().create("NoSuchComponent", "x"), Error);
 }
+
+TEST(System, ReadPortOnAMultiportIsAnError) {
+    System s;
+    add(s, "HydraulicVolumeMultiPort", "V");
+    add(s, "HydraulicPressureSensor", "S");
+    try {
+        s.connect("S", "P1", "V", "P1");
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("multiport V#P1"), std::string::npos) << e.what();
+    }
+}
