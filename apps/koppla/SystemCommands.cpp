@@ -5,6 +5,8 @@
 #include "core/Error.hpp"
 #include "core/Table.hpp"
 #include "core/TextFile.hpp"
+#include "core/analysis/Convergence.hpp"
+#include "core/analysis/Series.hpp"
 #include "hmf/ModelFile.hpp"
 #include "hmf/Results.hpp"
 #include "hmf/Validation.hpp"
@@ -212,6 +214,115 @@ void infoCommand(const std::string& path, const std::vector<std::string>& sets) 
     }
 }
 
+// The paper's time-step convergence study (Andersson et al., Section 4.1, Eq. 8): one run per
+// decade T_i = 10^-i, the RMS over time of one logged signal, eps_i = u_rms(T_i) / u_rms(T_{i+1}).
+struct ConvergeOptions {
+    std::string model, signal, json;
+    std::vector<std::string> sets;
+    double from = 1e-3, to = 1e-7, tolerance = 1e-3, stop = NAN;
+    long long samples = -1;
+    bool verbose = false;
+};
+
+int convergeCommand(const ConvergeOptions& o) {
+    KOPPLA_CHECK(o.tolerance > 0.0 && o.tolerance < 1.0,
+                 "--tolerance: expected a fraction in (0, 1), got {}", o.tolerance);
+    const std::vector<int> exponents = analysis::decadeExponents(o.from, o.to, "--from", "--to");
+    const Logger logger = stderrLogger(o.verbose);
+    std::vector<double> rms;
+    std::vector<double> seconds;
+    std::vector<std::size_t> steps;
+    auto printRow = [&](std::size_t k, const std::optional<double>& ratio) {
+        fmt::print("{:>3} {:>10.0e} {:>20.12g} {:>16} {:>12} {:>10.3f}\n", exponents[k],
+                   std::pow(10.0, -exponents[k]), rms[k],
+                   ratio ? fmt::format("{:.8f}", *ratio) : "-",
+                   ratio ? fmt::format("{:.4f} %", std::fabs(*ratio - 1) * 100) : "-", seconds[k]);
+        std::fflush(stdout);
+    };
+    for (std::size_t k = 0; k < exponents.size(); ++k) {
+        hmf::ModelFile model = load(o.model, o.sets, logger);
+        auto& s = model.settings;
+        s.timestep = std::pow(10.0, -exponents[k]);
+        if (!std::isnan(o.stop)) s.stopTime = o.stop;
+        if (o.samples >= 0) s.numSamples = std::size_t(o.samples);
+        std::unique_ptr<tlm::Simulation> sim;
+        const tlm::LoggedVariable* variable = nullptr;
+        try {
+            sim = std::make_unique<tlm::Simulation>(*model.system, s, logger);
+            // A full name, the same with the root system's name in front, or an alias.
+            std::string name = o.signal;
+            const std::string root = model.system->name() + "$";
+            if (name.rfind(root, 0) == 0) name = name.substr(root.size());
+            if (auto it = model.aliases.find(name); it != model.aliases.end()) name = it->second;
+            variable = sim->findVariable(name);
+            KOPPLA_CHECK(variable,
+                         "--signal: the model has no variable '{}' (see koppla system info)",
+                         o.signal);
+            sim->initialize();
+        } catch (const Error& e) {
+            throw Error(fmt::format("{}: {}", o.model, e.what()));
+        }
+        if (k == 0) {
+            fmt::print("convergence of u_rms({}) in {}: {:g} s to {:g} s, T_i = 10^-i s\n",
+                       o.signal, o.model, s.startTime, s.stopTime);
+            fmt::print("{:>3} {:>10} {:>20} {:>16} {:>12} {:>10}\n", "i", "T_i [s]", "u_rms(T_i)",
+                       "eps_i", "|eps_i - 1|", "run [s]");
+        }
+        const auto t0 = Clock::now();
+        ProgressBar bar(fmt::format("T = {:.0e} s", s.timestep));
+        sim->run([&](double f) { bar.update(f); });
+        bar.finish();
+        sim->finalize();
+        seconds.push_back(secondsSince(t0));
+        steps.push_back(sim->stepsTaken());
+        const std::vector<double> u = sim->series(*variable);
+        std::vector<double> t(sim->logTime().begin(), sim->logTime().begin() + long(u.size()));
+        analysis::checkSeries(t, u,
+                              fmt::format("{}: {} at T = {:g} s", o.model, o.signal, s.timestep));
+        rms.push_back(analysis::rms(t, u));
+        if (k > 0)
+            printRow(k - 1, rms[k] != 0.0 ? std::optional(rms[k - 1] / rms[k]) : std::nullopt);
+    }
+    const analysis::ConvergenceStudy study =
+        analysis::assessConvergence(exponents, rms, o.tolerance);
+    printRow(exponents.size() - 1, std::nullopt);
+    if (study.converged) {
+        const auto& row = study.rows[*study.converged];
+        fmt::print(
+            "converged at i = {}: |eps_{} - 1| = {:.4f} % < {:g} %, time step T = {:.0e} s\n",
+            row.exponent, row.exponent, std::fabs(*row.ratio - 1) * 100, o.tolerance * 100,
+            row.timestep);
+    } else {
+        fmt::print("not converged: no |eps_i - 1| < {:g} % from T = {:.0e} s to {:.0e} s\n",
+                   o.tolerance * 100, o.from, o.to);
+    }
+    if (!o.json.empty()) {
+        nlohmann::json runs = nlohmann::json::array();
+        for (std::size_t k = 0; k < study.rows.size(); ++k) {
+            const auto& row = study.rows[k];
+            runs.push_back(
+                {{"i", row.exponent},
+                 {"timestep_s", row.timestep},
+                 {"u_rms", row.rms},
+                 {"epsilon", row.ratio ? nlohmann::json(*row.ratio) : nlohmann::json(nullptr)},
+                 {"steps", steps[k]},
+                 {"seconds", seconds[k]}});
+        }
+        nlohmann::json j;
+        j["model"] = o.model;
+        j["signal"] = o.signal;
+        j["tolerance"] = o.tolerance;
+        j["runs"] = runs;
+        j["converged"] = study.converged.has_value();
+        j["converged_i"] = study.converged ? nlohmann::json(study.rows[*study.converged].exponent)
+                                           : nlohmann::json(nullptr);
+        j["timestep_s"] = study.converged ? nlohmann::json(study.rows[*study.converged].timestep)
+                                          : nlohmann::json(nullptr);
+        writeTextFile(o.json, j.dump(2) + "\n");
+    }
+    return study.converged ? 0 : 1;
+}
+
 } // namespace
 
 void addSystemCommands(CLI::App& app, int& exitCode) {
@@ -251,6 +362,27 @@ void addSystemCommands(CLI::App& app, int& exitCode) {
     auto* compCmd = system->add_subcommand("components", "The component library with ports and parameters");
     compCmd->add_option("filter", *filter, "Only types whose name contains this");
     compCmd->callback([filter] { componentsCommand(*filter); });
+
+    auto conv = std::make_shared<ConvergeOptions>();
+    auto* convCmd = system->add_subcommand(
+        "converge", "Time-step convergence study: u_rms of a signal for T = 10^-i s");
+    convCmd->add_option("model", conv->model, "Model file (.hmf)")->required();
+    convCmd
+        ->add_option("--signal", conv->signal, "Logged variable (Component#Port#Variable or alias)")
+        ->required();
+    convCmd->add_option("--from", conv->from,
+                        "Largest time step, a power of ten [s] (default 1e-3)");
+    convCmd->add_option("--to", conv->to, "Smallest time step, a power of ten [s] (default 1e-7)");
+    convCmd->add_option("--tolerance", conv->tolerance,
+                        "Converged when |eps_i - 1| < this (default 1e-3)");
+    convCmd->add_option("--stop", conv->stop, "Stop time [s]");
+    convCmd->add_option("--samples", conv->samples, "Number of log samples");
+    convCmd
+        ->add_option("--set", conv->sets, "NAME=VALUE: a system parameter, or Component#parameter")
+        ->take_all();
+    convCmd->add_option("--json", conv->json, "Write the study as JSON here");
+    convCmd->add_flag("-v,--verbose", conv->verbose, "Also print info messages");
+    convCmd->callback([conv, &exitCode] { exitCode = convergeCommand(*conv); });
 }
 
 } // namespace koppla::app

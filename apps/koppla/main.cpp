@@ -1,5 +1,6 @@
 // koppla: the one command-line tool. Thin: parse, call the libraries, print.
 
+#include "AnalyzeCommands.hpp"
 #include "SystemCommands.hpp"
 
 #include "core/Error.hpp"
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", "koppla 0.1.0");
     int exitCode = 0;
     koppla::app::addSystemCommands(app, exitCode);
+    koppla::app::addAnalyzeCommands(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -69,3 +69,54 @@ endforeach()
 koppla_add_test(koppla_percussion_tests
   SOURCES PercussionModelTest.cpp
   DEPENDS koppla::hmf koppla_test_support)
+
+# koppla analyze and system converge. The fixtures in tests/data/analysis are closed-form signals
+# (formulas in generate.py there): a 23 Hz sine of 0.08 m stroke sampled every 0.1 ms, whose rising
+# mid-level crossings at (k + 1/4)/23 s, k = 0..6, make 6 cycles, and six symmetric triangular
+# pressure peaks, 40 MPa on 0.1 MPa, 1 ms full width at half height, which run B repeats
+# (k + 1) * 10 us later. The sampled stroke is within 2 * 0.04 (1 - cos(pi 23 1e-4)) = 8.4e-6 m
+# of 0.08 m.
+set(KOPPLA_ANALYSIS_DATA ${PROJECT_SOURCE_DIR}/tests/data/analysis)
+koppla_cli_test(analyze.cycles 0 CMD analyze cycles ${KOPPLA_ANALYSIS_DATA}/hammer_a.csv
+  --signal "Piston#P1#x" --json cycles.json
+  OUT_REGEX "over cycles 3 to 6 \\(4 cycles\\):\n  frequency +23\\.0000 Hz.*\n  stroke +0\\.0799[89]")
+koppla_cli_test(analyze.cycles_skip0 0 CMD analyze cycles ${KOPPLA_ANALYSIS_DATA}/hammer_a.csv
+  --signal "Piston#P1#x" --skip 0 OUT_REGEX "over cycles 1 to 6 \\(6 cycles\\)")
+koppla_cli_test(analyze.peaks 0 CMD analyze peaks ${KOPPLA_ANALYSIS_DATA}/hammer_a.csv
+  --signal "CavityA#P1#p" --json peaks.json
+  OUT_REGEX "baseline 100000 .*\n    6 +0\\.237500 +4\\.01e\\+07 +4e\\+07 +0\\.001 +0\\.237000 +0\\.238000\n")
+koppla_cli_test(analyze.peaks_above 0 CMD analyze peaks ${KOPPLA_ANALYSIS_DATA}/hammer_a.csv
+  --signal "CavityA#P1#p" --above 5e7 OUT_REGEX "no peaks above 5e\\+07")
+koppla_cli_test(analyze.compare_peaks 0 CMD analyze compare ${KOPPLA_ANALYSIS_DATA}/hammer_a.csv
+  ${KOPPLA_ANALYSIS_DATA}/hammer_b.csv --signal "CavityA#P1#p" --json compare.json
+  OUT_REGEX "matched 6 events.*largest shift +60\\.000 us at event 6.*first, second-last 10\\.000 us, 50\\.000 us")
+# Run B's piston lags by 1.7 ms: every cycle event shifts by that (chord error < 0.01 us).
+koppla_cli_test(analyze.compare_cycles 0 CMD analyze compare ${KOPPLA_ANALYSIS_DATA}/hammer_a.csv
+  ${KOPPLA_ANALYSIS_DATA}/hammer_b.csv --signal "Piston#P1#x" --events cycles
+  OUT_REGEX "matched 7 events.*largest shift +(1700\\.0|1699\\.99)")
+koppla_cli_test(analyze.bad.missing_column 2 CMD analyze compare ${KOPPLA_ANALYSIS_DATA}/hammer_a.csv
+  ${KOPPLA_ANALYSIS_DATA}/hammer_b.csv --signal "Valve#P1#x"
+  ERR_REGEX "hammer_b.csv: no column named 'Valve#P1#x'")
+koppla_cli_test(analyze.bad.not_numeric 2 CMD analyze peaks ${KOPPLA_ANALYSIS_DATA}/not_numeric.csv
+  --signal "P#p" ERR_REGEX "not_numeric.csv:3: expected numbers, found '0.1,abc'")
+koppla_cli_test(analyze.bad.missing_file 2 CMD analyze cycles ${KOPPLA_ANALYSIS_DATA}/no_such.csv
+  --signal "Piston#P1#x" ERR_REGEX "no_such.csv: no such file")
+koppla_cli_test(analyze.bad.too_few_cycles 2 CMD analyze cycles ${KOPPLA_ANALYSIS_DATA}/hammer_a.csv
+  --signal "Piston#P1#x" --skip 6
+  ERR_REGEX "hammer_a.csv: signal 'Piston#P1#x': 6 complete cycle\\(s\\) .* first 6 are skipped")
+koppla_cli_test(analyze.bad.hysteresis 2 CMD analyze cycles ${KOPPLA_ANALYSIS_DATA}/hammer_a.csv
+  --signal "Piston#P1#x" --hysteresis 0.7 ERR_REGEX "--hysteresis: expected a fraction")
+# The divider's pressure p(t) = p_inf + (p0 - p_inf) exp(-t/tau), p0 = 1e5, p_inf = 5.5e5 Pa,
+# tau = 5 ms, has an RMS over its 25 ms of 473726 Pa (closed form); a first-order scheme with
+# T / tau = 2e-4 is within 0.1 % of it (the regex: 473300 ... 474199). Any two runs agree within
+# 50 %, so the loose tolerance converges at the first decade, and none agree to 1e-9.
+koppla_cli_test(converge.divider 0 CMD system converge ${KOPPLA_HMF_DATA}/divider.hmf --signal p_volume
+  --from 1e-4 --to 1e-6 --tolerance 0.5 --json converge.json
+  OUT_REGEX "\n  6 +1e-06 +47(3[3-9]|4[01])[0-9][0-9]\\.[0-9]+ .*converged at i = 4:")
+koppla_cli_test(converge.divider_not_converged 1 CMD system converge ${KOPPLA_HMF_DATA}/divider.hmf
+  --signal "Divider$Sensor#out#Value" --from 1e-4 --to 1e-5 --tolerance 1e-9 OUT_REGEX "not converged")
+koppla_cli_test(converge.bad.decade 2 CMD system converge ${KOPPLA_HMF_DATA}/divider.hmf
+  --signal p_volume --from 2e-4 --to 1e-6 ERR_REGEX "--from: expected a power of ten")
+koppla_cli_test(converge.bad.signal 2 CMD system converge ${KOPPLA_HMF_DATA}/divider.hmf
+  --signal "No#Such#Value" --from 1e-4 --to 1e-5
+  ERR_REGEX "divider.hmf: --signal: the model has no variable 'No#Such#Value'")

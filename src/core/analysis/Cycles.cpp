@@ -79,7 +79,7 @@ CycleAnalysis analyzeCycles(std::span<const double> t, std::span<const double> y
     crossings = risingCrossings(t, y, a.level, a.hysteresis);
     a.cycles = cyclesBetween(crossings, y);
     KOPPLA_CHECK(a.cycles.size() > options.skip,
-                 "{} complete cycle(s) about the mid level {}, and the first {} are skipped as "
+                 "{} complete cycle(s) about the mid level {:.6g}, and the first {} are skipped as "
                  "transient: nothing left to measure",
                  a.cycles.size(), a.level, options.skip);
 
