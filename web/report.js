@@ -155,11 +155,39 @@
 
   // ---- Formatting
 
-  function formatNumber(v) {
-    if (v === 0) return '0';
-    const a = Math.abs(v);
-    if (a >= 1e6 || a < 1e-3) return v.toExponential(5).replace(/\.?0+e/, 'e');
-    return String(Number(v.toPrecision(6)));
+  // SI prefixes (20M rather than 20,000,000) for signals without a unit, where they cannot
+  // clash with one; exponents for the rare outsized value in a unit.
+  const PREFIXES = { '-12': 'p', '-9': 'n', '-6': 'µ', '-3': 'm', 0: '', 3: 'k', 6: 'M', 9: 'G', 12: 'T' };
+  function exponentFor(big, prefixed) {
+    if (!(big >= 1e4 || (big > 0 && big < 1e-3))) return 0;
+    if (!prefixed || big >= 1e15 || big < 1e-12) return null;
+    return 3 * Math.floor(Math.log10(big) / 3);
+  }
+
+  const exponential = (v, digits) => v.toExponential(digits).replace(/\.?0+e/, 'e').replace('e+', 'e');
+
+  function numberFormatter(prefixed) {
+    return (v) => {
+      if (v === 0) return '0';
+      const e = exponentFor(Math.abs(v), prefixed);
+      if (e === null) return exponential(v, 5);
+      return String(Number((v / 10 ** e).toPrecision(6))) + PREFIXES[e];
+    };
+  }
+  const formatNumber = numberFormatter(false);
+
+  // Tick labels with as many decimals as the tick step has (29.50, 29.55, ... 30.00).
+  function tickFormatter(prefixed) {
+    return (u, splits, axisIdx, space, incr) => {
+      let big = 0;
+      for (const v of splits) if (v != null) big = Math.max(big, Math.abs(v));
+      const e = exponentFor(big, prefixed);
+      if (e === null) return splits.map((v) => (v == null ? '' : v === 0 ? '0' : exponential(v, 3)));
+      const step = incr / 10 ** e;
+      let d = 0;
+      while (d < 12 && Math.abs(Math.round(step * 10 ** d) - step * 10 ** d) > 1e-6 * step * 10 ** d) d++;
+      return splits.map((v) => (v == null ? '' : v === 0 ? '0' : (v / 10 ** e).toFixed(d) + PREFIXES[e]));
+    };
   }
 
   function timeDecimals(span) {
@@ -247,6 +275,8 @@
     card.className = 'k-card';
     card.dataset.signal = spec.signal;
     card.dataset.series = String(plot.series.length);
+    card.dataset.axisLabel = spec.axisLabel;
+    card.dataset.labels = plot.series.map((s) => s.label).join('|');
     const head = document.createElement('div');
     head.className = 'k-card-head';
     const title = document.createElement('h2');
@@ -275,8 +305,10 @@
     byId('k-plots').appendChild(card);
 
     const unit = spec.displayUnit ? ' ' + spec.displayUnit : '';
+    const formatValue = numberFormatter(!spec.displayUnit);
     const chart = { plot, card, el, u: null, drawnSeq: -1 };
     const opts = {
+      pxAlign: 0, // smooth lines; pixel snapping makes slopes look stepped
       width: Math.max(320, el.clientWidth),
       height: HEIGHT,
       scales: { x: { time: false } },
@@ -291,12 +323,12 @@
           width: 1.5,
           spanGaps: true,
           points: { show: false },
-          value: (u, v) => (v == null ? '—' : formatNumber(v) + unit),
+          value: (u, v) => (v == null ? '—' : formatValue(v) + unit),
         })),
       ],
       axes: [
-        { label: `Time [${timeUnit}]`, labelSize: 22, grid: { stroke: '#eceff4' }, ticks: { stroke: '#d8dde6' } },
-        { label: spec.axisLabel, labelSize: 22, size: AXIS_SIZE, grid: { stroke: '#eceff4' }, ticks: { stroke: '#d8dde6' } },
+        { label: `Time [${timeUnit}]`, labelSize: 22, values: tickFormatter(false), grid: { stroke: '#eceff4' }, ticks: { stroke: '#d8dde6' } },
+        { label: spec.axisLabel, labelSize: 22, size: AXIS_SIZE, values: tickFormatter(!spec.displayUnit), grid: { stroke: '#eceff4' }, ticks: { stroke: '#d8dde6' } },
       ],
       cursor: {
         // Only the hover follows across charts; zooming goes through setView() for all of them.

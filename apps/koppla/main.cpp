@@ -1,6 +1,7 @@
 // koppla: the one command-line tool. Thin: parse, call the libraries, print.
 
 #include "AnalyzeCommands.hpp"
+#include "ReportCommand.hpp"
 #include "SystemCommands.hpp"
 
 #include "core/Error.hpp"
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
     int exitCode = 0;
     koppla::app::addSystemCommands(app, exitCode);
     koppla::app::addAnalyzeCommands(app);
+    koppla::app::addReportCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
