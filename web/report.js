@@ -28,6 +28,7 @@
   // ---- The embedded data: base64 of little-endian float32/float64 arrays, or a uniform time base.
 
   function bytesOf(b64) {
+    if (typeof Uint8Array.fromBase64 === 'function') return Uint8Array.fromBase64(b64); // native, fast
     const s = atob(b64);
     const bytes = new Uint8Array(s.length);
     for (let i = 0; i < s.length; i++) bytes[i] = s.charCodeAt(i);
@@ -233,7 +234,9 @@
       swatch.style.background = COLORS[k % COLORS.length];
       const name = document.createElement('b');
       name.textContent = f.label;
-      const step = f.step ? `, step ${formatNumber(f.step * payload.time.scale)} ${timeUnit}` : '';
+      const step = !f.step ? '' : f.step < 1e-3
+        ? `, step ${Number((f.step * 1e6).toPrecision(6))} µs`
+        : `, step ${Number((f.step * 1e3).toPrecision(6))} ms`;
       const d = timeDecimals(full.max - full.min);
       const range = `${(f.start * payload.time.scale).toFixed(d)}–${(f.stop * payload.time.scale).toFixed(d)}`;
       span.append(swatch, name, ` ${f.rows.toLocaleString('en')} samples, ${range} ${timeUnit}${step}`);
@@ -304,6 +307,16 @@
     card.append(head, el);
     byId('k-plots').appendChild(card);
 
+    let swing = 0;
+    for (const s of plot.series) {
+      let lo = Infinity;
+      let hi = -Infinity;
+      for (let i = 0; i < s.v.length; i++) {
+        if (s.v[i] < lo) lo = s.v[i];
+        if (s.v[i] > hi) hi = s.v[i];
+      }
+      swing = Math.max(swing, hi - lo);
+    }
     const unit = spec.displayUnit ? ' ' + spec.displayUnit : '';
     const formatValue = numberFormatter(!spec.displayUnit);
     const chart = { plot, card, el, u: null, drawnSeq: -1 };
@@ -311,7 +324,21 @@
       pxAlign: 0, // smooth lines; pixel snapping makes slopes look stepped
       width: Math.max(320, el.clientWidth),
       height: HEIGHT,
-      scales: { x: { time: false } },
+      scales: {
+        x: { time: false },
+        // A signal that is flat in the window (a valve at its stop) sits mid-plot on a scale a
+        // tenth of its whole swing tall, not on uPlot's 0..100.
+        y: {
+          range: (u, min, max) => {
+            if (min == null || max == null) return [0, 1];
+            if (min === max) {
+              const d = swing > 0 ? swing / 20 : Math.abs(min) / 10 || 1;
+              return [min - d, max + d];
+            }
+            return uPlot.rangeNum(min, max, 0.1, true);
+          },
+        },
+      },
       series: [
         {
           label: 'Time',
