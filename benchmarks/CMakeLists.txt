@@ -1,5 +1,5 @@
 # Google Benchmark programs (not part of the test run): build target `koppla_benchmarks`.
 add_executable(koppla_tlm_benchmark TlmBenchmark.cpp GeneratedModel.cpp)
 target_link_libraries(koppla_tlm_benchmark PRIVATE koppla::hmf benchmark::benchmark koppla_warnings)
-target_compile_definitions(koppla_tlm_benchmark PRIVATE KOPPLA_SHARED_DIR="${KOPPLA_SHARED_DIR}")
+target_compile_definitions(koppla_tlm_benchmark PRIVATE KOPPLA_SHARED_DIR="${KOPPLA_SHARED_DIR}" KOPPLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_custom_target(koppla_benchmarks DEPENDS koppla_tlm_benchmark)

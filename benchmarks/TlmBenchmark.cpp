@@ -56,6 +56,12 @@ void BM_GeneratedLine(benchmark::State& state) {
 }
 BENCHMARK(BM_GeneratedLine)->Unit(benchmark::kMillisecond)->UseManualTime()->MinTime(2.0);
 
+void BM_PercussionReference(benchmark::State& state) {
+    // The percussion unit's reference model: 0.3 s at 1e-6 s (the paper's Hopsan run took 0.3 s).
+    runModel(state, std::filesystem::path(KOPPLA_SOURCE_DIR) / "examples/percussion/reference.hmf", 0.3);
+}
+BENCHMARK(BM_PercussionReference)->Unit(benchmark::kMillisecond)->UseManualTime()->MinTime(2.0);
+
 } // namespace
 
 int main(int argc, char** argv) {
