@@ -2,6 +2,8 @@
 // facts (Andersson et al., SICFP'17; ../shared/design/PERCUSSION.md).
 #include "Tolerance.hpp"
 
+#include "core/analysis/Cycles.hpp"
+#include "core/analysis/Peaks.hpp"
 #include "hmf/ModelFile.hpp"
 #include "tlm/Simulation.hpp"
 
@@ -59,4 +61,74 @@ TEST(PercussionReference, AreasMatchTable2ParasiticMasses) {
         const double A = param(c.area);
         EXPECT_REL_NEAR(c.Zc * A * A * dt, c.mass, 0.05) << c.area; // masses given to two digits
     }
+}
+
+// --- behaviour over 0.3 s, measured from the third cycle on (the paper's Figure 7) -----------
+
+namespace {
+
+struct ReferenceRun {
+    std::vector<double> t, xPiston, xValve, pA;
+};
+
+const ReferenceRun& referenceRun() {
+    static const ReferenceRun run = [] {
+        auto model = hmf::loadModel(kModel);
+        tlm::Simulation sim(*model.system, model.settings);
+        sim.simulate();
+        ReferenceRun r;
+        r.t.assign(sim.logTime().begin(), sim.logTime().begin() + long(sim.loggedSamples()));
+        r.xPiston = sim.series(*sim.findVariable("x_piston#out#Value"));
+        r.xValve = sim.series(*sim.findVariable("x_valve#out#Value"));
+        r.pA = sim.series(*sim.findVariable("p_A#out#Value"));
+        return r;
+    }();
+    return run;
+}
+
+} // namespace
+
+TEST(PercussionReference, StrokeAndFrequencyAreThePapers) {
+    const ReferenceRun& r = referenceRun();
+    ASSERT_NEAR(r.t.back(), 0.3, 1e-9);
+    const auto cycles = analysis::analyzeCycles(r.t, r.xPiston);
+    ASSERT_GE(cycles.counted().size(), 3u);
+    EXPECT_REL_NEAR(cycles.meanStroke, 0.08, 0.10); // paper: stroke ~ 0.08 m
+    EXPECT_REL_NEAR(cycles.frequency, 23.0, 0.10);  // paper: impact frequency ~ 23 Hz
+    // Steady after two working cycles: cycle-to-cycle variation below 1 %.
+    ASSERT_TRUE(cycles.periodVariation && cycles.strokeVariation);
+    EXPECT_LT(*cycles.periodVariation, 0.01);
+    EXPECT_LT(*cycles.strokeVariation, 0.01);
+    // Within the piston's mechanical end stops [0, s_piston = 0.0915 m]: the cushion stops it first.
+    for (const auto& c : cycles.counted()) {
+        EXPECT_GT(c.min, 0.0);
+        EXPECT_LT(c.max, 0.0915 - 1e-3);
+    }
+}
+
+TEST(PercussionReference, ValveTravelsItsFullRangeEveryCycle) {
+    const ReferenceRun& r = referenceRun();
+    const auto cycles = analysis::analyzeCycles(r.t, r.xValve);
+    ASSERT_GE(cycles.counted().size(), 3u);
+    for (const auto& c : cycles.counted()) {
+        EXPECT_NEAR(c.min, 0.0, 1e-5);  // paper: moves 0.01 m between its end positions
+        EXPECT_NEAR(c.max, 0.01, 1e-5);
+    }
+}
+
+TEST(PercussionReference, ShortHighPressurePeaksInCavityA) {
+    const ReferenceRun& r = referenceRun();
+    const double supply = 15e6;
+    analysis::PeakOptions options;
+    options.threshold = 1.5 * supply; // "well above supply"
+    const auto peaks = analysis::findPeaks(r.t, r.pA, options);
+    std::size_t counted = 0;
+    for (const auto& p : peaks.peaks) {
+        if (p.time < 0.08) continue; // from the third cycle on
+        ++counted;
+        ASSERT_TRUE(p.width().has_value());
+        EXPECT_GT(*p.width(), 0.5e-3); // paper: ~1.5 ms
+        EXPECT_LT(*p.width(), 3e-3);
+    }
+    EXPECT_GE(counted, 4u); // one per working cycle
 }
