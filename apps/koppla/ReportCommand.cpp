@@ -65,13 +65,15 @@ void reportCommand(const ReportOptions& o) {
         j["title"] = r.title;
         j["files"] = nlohmann::json::array();
         for (const auto& f : files)
-            j["files"].push_back({{"path", f.source}, {"label", f.label}, {"rows", f.table.rowCount()}});
+            j["files"].push_back(
+                {{"path", f.source}, {"label", f.label}, {"rows", f.table.rowCount()}});
         j["plots"] = nlohmann::json::array();
         for (const auto& p : r.plots) {
             nlohmann::json series = nlohmann::json::array();
             for (const auto& s : p.series)
                 series.push_back({{"file", s.file}, {"rows", s.rows}, {"points", s.points}});
-            j["plots"].push_back({{"signal", p.signal}, {"axis_label", p.axisLabel}, {"series", series}});
+            j["plots"].push_back(
+                {{"signal", p.signal}, {"axis_label", p.axisLabel}, {"series", series}});
         }
         j["warnings"] = warnings;
         j["wall_seconds"] = wall;
@@ -79,11 +81,13 @@ void reportCommand(const ReportOptions& o) {
     }
     if (!o.quiet) {
         std::vector<std::string> fileText, plotText;
-        for (const auto& f : files) fileText.push_back(fmt::format("{} ({} samples)", f.label, f.table.rowCount()));
+        for (const auto& f : files)
+            fileText.push_back(fmt::format("{} ({} samples)", f.label, f.table.rowCount()));
         for (const auto& p : r.plots)
-            plotText.push_back(p.series.size() == files.size() ? p.signal
-                                                               : fmt::format("{} ({} of {} files)", p.signal,
-                                                                             p.series.size(), files.size()));
+            plotText.push_back(
+                p.series.size() == files.size()
+                    ? p.signal
+                    : fmt::format("{} ({} of {} files)", p.signal, p.series.size(), files.size()));
         fmt::print("report      {} ({:.2f} MB, self-contained: open it in a browser)\n", o.output,
                    double(r.html.size()) / 1e6);
         fmt::print("files       {}\n", fmt::join(fileText, ", "));
@@ -95,18 +99,23 @@ void reportCommand(const ReportOptions& o) {
 
 void addReportCommand(CLI::App& app) {
     auto o = std::make_shared<ReportOptions>();
-    auto* cmd = app.add_subcommand("report", "Plot results CSV files (one, or two overlaid) as one self-contained HTML page");
-    cmd->add_option("results", o->files, "Results CSV (time, then Component#Port#Variable columns); a second one is overlaid")
+    auto* cmd = app.add_subcommand(
+        "report", "Plot results CSV files (one, or two overlaid) as one self-contained HTML page");
+    cmd->add_option(
+           "results", o->files,
+           "Results CSV (time, then Component#Port#Variable columns); a second one is overlaid")
         ->required()
         ->expected(1, 2);
     cmd->add_option("--signal", o->signals,
-                    "Column to plot, repeatable (default: x_piston#out#Value, x_valve#out#Value, p_A#out#Value, p_C#out#Value)")
+                    "Column to plot, repeatable (default: x_piston#out#Value, x_valve#out#Value, "
+                    "p_A#out#Value, p_C#out#Value)")
         ->allow_extra_args(false) // `--signal X b.csv`: b.csv is the second file, not a signal
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     cmd->add_option("--title", o->title, "Page title (default: koppla report: the file names)");
     cmd->add_option("-o,--output", o->output, "The HTML page (default report.html)");
     cmd->add_option("--max-points", o->maxPoints,
-                    "Longer series are reduced to this many samples (minimum and maximum of blocks) in the page");
+                    "Longer series are reduced to this many samples (minimum and maximum of "
+                    "blocks) in the page");
     cmd->add_option("--summary", o->summary, "Write a JSON summary here");
     cmd->add_flag("-q,--quiet", o->quiet, "No summary on stdout");
     cmd->callback([o] { reportCommand(*o); });

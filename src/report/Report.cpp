@@ -93,12 +93,23 @@ std::string escapeHtml(std::string_view text) {
     out.reserve(text.size());
     for (char c : text) {
         switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&#39;"; break;
-        default: out += c;
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        case '\'':
+            out += "&#39;";
+            break;
+        default:
+            out += c;
         }
     }
     return out;
@@ -174,8 +185,10 @@ bool singlePrecisionSuffices(std::span<const double> values) {
 
 Json encodeValues(std::span<const double> values) {
     Json j;
-    if (singlePrecisionSuffices(values)) j["f32"] = encodeAs<float>(values);
-    else j["f64"] = encodeAs<double>(values);
+    if (singlePrecisionSuffices(values))
+        j["f32"] = encodeAs<float>(values);
+    else
+        j["f64"] = encodeAs<double>(values);
     return j;
 }
 
@@ -201,13 +214,16 @@ Json encodeTime(std::span<const double> t, double* uniformStep) {
     return j;
 }
 
-std::string_view origin(const ResultFile& f) { return f.source.empty() ? f.label : f.source; }
+std::string_view origin(const ResultFile& f) {
+    return f.source.empty() ? f.label : f.source;
+}
 
 const std::vector<double>& timeOf(const ResultFile& f) {
     auto j = f.table.find("time");
     if (!j) j = f.table.find("Time");
     KOPPLA_CHECK(j.has_value(), "{}: no 'time' column", origin(f));
     const auto& t = f.table.columns[*j];
+    KOPPLA_CHECK(!t.empty(), "{}: no samples", origin(f));
     for (std::size_t i = 1; i < t.size(); ++i)
         KOPPLA_CHECK(t[i] >= t[i - 1], "{}: time decreases at data row {} ({} s after {} s)",
                      origin(f), i + 1, t[i], t[i - 1]);
@@ -216,8 +232,7 @@ const std::vector<double>& timeOf(const ResultFile& f) {
 
 std::string defaultTitle(const std::vector<ResultFile>& files) {
     std::string labels;
-    for (std::size_t i = 0; i < files.size(); ++i)
-        labels += (i ? " vs " : "") + files[i].label;
+    for (std::size_t i = 0; i < files.size(); ++i) labels += (i ? " vs " : "") + files[i].label;
     return "koppla report: " + labels;
 }
 
@@ -249,8 +264,10 @@ std::string reportPayload(const std::vector<ResultFile>& files, const Options& o
         for (std::size_t k = 0; k < files.size(); ++k) {
             const bool has = files[k].table.find(signal).has_value();
             KOPPLA_CHECK(has || !named, "{}: no column named '{}'", origin(files[k]), signal);
-            if (has) in.push_back(k);
-            else without.push_back(files[k].label);
+            if (has)
+                in.push_back(k);
+            else
+                without.push_back(files[k].label);
         }
         if (in.empty()) {
             warn(fmt::format("{} has no column '{}' (a default signal): not plotted",
@@ -262,7 +279,8 @@ std::string reportPayload(const std::vector<ResultFile>& files, const Options& o
                              fmt::join(without, " and "), signal, files[in[0]].label));
         chosen.emplace_back(signal, std::move(in));
     }
-    KOPPLA_CHECK(!chosen.empty(), "{}: none of the default signals ({}) is there; name some with --signal",
+    KOPPLA_CHECK(!chosen.empty(),
+                 "{}: none of the default signals ({}) is there; name some with --signal",
                  origin(files[0]), fmt::join(defaultSignals(), ", "));
 
     double start = INFINITY, stop = -INFINITY;
@@ -278,8 +296,8 @@ std::string reportPayload(const std::vector<ResultFile>& files, const Options& o
     payload["format"] = "koppla-report-1";
     payload["title"] = options.title.empty() ? defaultTitle(files) : options.title;
     payload["uplot"] = std::string(assets::uplotVersion());
-    payload["time"] = {{"unit", ms ? "ms" : "s"}, {"scale", ms ? 1e3 : 1.0}, {"start", start},
-                       {"stop", stop}};
+    payload["time"] = {
+        {"unit", ms ? "ms" : "s"}, {"scale", ms ? 1e3 : 1.0}, {"start", start}, {"stop", stop}};
     Json jfiles = Json::array();
     Json jtimes = Json::array();
     for (std::size_t k = 0; k < files.size(); ++k) {
@@ -349,10 +367,14 @@ std::string reportPayload(const std::vector<ResultFile>& files, const Options& o
     std::string out;
     out.reserve(text.size());
     for (char c : text) {
-        if (c == '<') out += "\\u003c";
-        else if (c == '>') out += "\\u003e";
-        else if (c == '&') out += "\\u0026";
-        else out += c;
+        if (c == '<')
+            out += "\\u003c";
+        else if (c == '>')
+            out += "\\u003e";
+        else if (c == '&')
+            out += "\\u0026";
+        else
+            out += c;
     }
     return out;
 }

@@ -45,9 +45,9 @@ DisplayUnit displayUnit(std::string_view signal);
 
 // What went into the page, for the CLI's summary.
 struct SeriesInfo {
-    std::size_t file = 0;        // index into the files
-    std::size_t rows = 0;        // samples in the file
-    std::size_t points = 0;      // samples in the page (rows unless reduced)
+    std::size_t file = 0;   // index into the files
+    std::size_t rows = 0;   // samples in the file
+    std::size_t points = 0; // samples in the page (rows unless reduced)
 };
 struct PlotInfo {
     std::string signal;

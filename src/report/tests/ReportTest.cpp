@@ -137,8 +137,8 @@ TEST(DisplayUnit, SignalsWithoutAUnitShowTheirName) {
 }
 
 TEST(ReportPayload, UniformTimeAndExactSinglePrecisionValues) {
-    const auto f = file("a.csv", {"time", "Chamber#P1#Pressure"},
-                        {{0.0, 0.5, 1.0}, {1e6, 2e6, 4e6}});
+    const auto f =
+        file("a.csv", {"time", "Chamber#P1#Pressure"}, {{0.0, 0.5, 1.0}, {1e6, 2e6, 4e6}});
     Options o;
     o.signals = {"Chamber#P1#Pressure"};
     const json p = payloadOf({f}, o);
@@ -207,7 +207,8 @@ TEST(ReportPayload, NoDefaultSignalAtAllIsAnError) {
         (void)reportPayload({f}, Options{}, Logger{});
         FAIL() << "expected an error";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("run.csv: none of the default signals"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("run.csv: none of the default signals"),
+                  std::string::npos)
             << e.what();
     }
 }
@@ -247,7 +248,8 @@ TEST(ReportPayload, SecondFileOverlaysEverySignalItHas) {
     ASSERT_EQ(p["plots"][1]["series"].size(), 1u);
     bool warned = false;
     for (const auto& w : c.warnings)
-        warned = warned || w == "cosim.csv has no column 'p_C#out#Value': plotted from ref.csv only";
+        warned =
+            warned || w == "cosim.csv has no column 'p_C#out#Value': plotted from ref.csv only";
     EXPECT_TRUE(warned);
 }
 
@@ -331,7 +333,8 @@ TEST(ReportPayload, LongSeriesAreReducedOnTheirOwnTimeBase) {
     const auto values = decodeValues(s["values"]);
     ASSERT_EQ(times.size(), values.size());
     bool peak = false;
-    for (std::size_t i = 0; i < times.size(); ++i) peak = peak || (times[i] == t[37] && values[i] == 9.0);
+    for (std::size_t i = 0; i < times.size(); ++i)
+        peak = peak || (times[i] == t[37] && values[i] == 9.0);
     EXPECT_TRUE(peak);
     ASSERT_EQ(c.warnings.size(), 1u);
     EXPECT_NE(c.warnings[0].find("reduced"), std::string::npos);
@@ -368,7 +371,8 @@ TEST(RenderPage, EverythingIsInlined) {
     EXPECT_EQ(r.html.find("<script src"), std::string::npos);
     EXPECT_EQ(r.html.find("@import"), std::string::npos);
     EXPECT_EQ(r.html.find("@KOPPLA_"), std::string::npos); // every placeholder filled
-    EXPECT_NE(r.html.find("Permission is hereby granted"), std::string::npos); // uPlot's MIT licence
+    EXPECT_NE(r.html.find("Permission is hereby granted"),
+              std::string::npos); // uPlot's MIT licence
     EXPECT_NE(r.html.find("var uPlot="), std::string::npos);
     ASSERT_EQ(r.plots.size(), 1u);
     EXPECT_EQ(r.plots[0].series[0].points, 2u);
