@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 
 using namespace koppla;
 
@@ -64,32 +65,42 @@ TEST(PercussionReference, AreasMatchTable2ParasiticMasses) {
 }
 
 // --- behaviour over 0.3 s, measured from the third cycle on (the paper's Figure 7) -----------
+// Both models: the paper's topology (reference.hmf) and the hydraulic signal-port variant
+// (signal_ports.hmf, PERCUSSION.md parameter set A).
 
 namespace {
 
-struct ReferenceRun {
+struct ModelRun {
     std::vector<double> t, xPiston, xValve, pA;
+    double pistonStop = 0.0, valveStop = 0.0; // the cylinders' strokes s_l
 };
 
-const ReferenceRun& referenceRun() {
-    static const ReferenceRun run = [] {
-        auto model = hmf::loadModel(kModel);
-        tlm::Simulation sim(*model.system, model.settings);
-        sim.simulate();
-        ReferenceRun r;
-        r.t.assign(sim.logTime().begin(), sim.logTime().begin() + long(sim.loggedSamples()));
-        r.xPiston = sim.series(*sim.findVariable("x_piston#out#Value"));
-        r.xValve = sim.series(*sim.findVariable("x_valve#out#Value"));
-        r.pA = sim.series(*sim.findVariable("p_A#out#Value"));
-        return r;
-    }();
-    return run;
+const ModelRun& runOf(const std::string& file) {
+    static std::map<std::string, ModelRun> runs;
+    auto it = runs.find(file);
+    if (it != runs.end()) return it->second;
+    auto model = hmf::loadModel(std::filesystem::path(KOPPLA_SOURCE_DIR) / "examples/percussion" / file);
+    tlm::Simulation sim(*model.system, model.settings);
+    sim.simulate();
+    ModelRun r;
+    r.t.assign(sim.logTime().begin(), sim.logTime().begin() + long(sim.loggedSamples()));
+    r.xPiston = sim.series(*sim.findVariable("x_piston#out#Value"));
+    r.xValve = sim.series(*sim.findVariable("x_valve#out#Value"));
+    r.pA = sim.series(*sim.findVariable("p_A#out#Value"));
+    for (const auto& c : model.system->components()) {
+        if (c->typeName() != "HydraulicCylinderQ") continue;
+        const double stroke = *c->numberValue("s_l");
+        (c->numberValue("m_l").value() > 1.0 ? r.pistonStop : r.valveStop) = stroke;
+    }
+    return runs.emplace(file, std::move(r)).first->second;
 }
+
+class PercussionBehaviour : public ::testing::TestWithParam<const char*> {};
 
 } // namespace
 
-TEST(PercussionReference, StrokeAndFrequencyAreThePapers) {
-    const ReferenceRun& r = referenceRun();
+TEST_P(PercussionBehaviour, StrokeAndFrequencyAreThePapers) {
+    const ModelRun& r = runOf(GetParam());
     ASSERT_NEAR(r.t.back(), 0.3, 1e-9);
     const auto cycles = analysis::analyzeCycles(r.t, r.xPiston);
     ASSERT_GE(cycles.counted().size(), 3u);
@@ -99,25 +110,26 @@ TEST(PercussionReference, StrokeAndFrequencyAreThePapers) {
     ASSERT_TRUE(cycles.periodVariation && cycles.strokeVariation);
     EXPECT_LT(*cycles.periodVariation, 0.01);
     EXPECT_LT(*cycles.strokeVariation, 0.01);
-    // Within the piston's mechanical end stops [0, s_piston = 0.0915 m]: the cushion stops it first.
+    // Inside the piston's mechanical end stops: the cushion stops it first.
+    ASSERT_GT(r.pistonStop, 0.0);
     for (const auto& c : cycles.counted()) {
         EXPECT_GT(c.min, 0.0);
-        EXPECT_LT(c.max, 0.0915 - 1e-3);
+        EXPECT_LT(c.max, r.pistonStop - 1e-3);
     }
 }
 
-TEST(PercussionReference, ValveTravelsItsFullRangeEveryCycle) {
-    const ReferenceRun& r = referenceRun();
+TEST_P(PercussionBehaviour, ValveTravelsItsFullRangeEveryCycle) {
+    const ModelRun& r = runOf(GetParam());
     const auto cycles = analysis::analyzeCycles(r.t, r.xValve);
     ASSERT_GE(cycles.counted().size(), 3u);
     for (const auto& c : cycles.counted()) {
-        EXPECT_NEAR(c.min, 0.0, 1e-5);  // paper: moves 0.01 m between its end positions
+        EXPECT_NEAR(c.min, 0.0, 1e-5); // paper: moves 0.01 m between its end positions
         EXPECT_NEAR(c.max, 0.01, 1e-5);
     }
 }
 
-TEST(PercussionReference, ShortHighPressurePeaksInCavityA) {
-    const ReferenceRun& r = referenceRun();
+TEST_P(PercussionBehaviour, ShortHighPressurePeaksInCavityA) {
+    const ModelRun& r = runOf(GetParam());
     const double supply = 15e6;
     analysis::PeakOptions options;
     options.threshold = 1.5 * supply; // "well above supply"
@@ -132,3 +144,9 @@ TEST(PercussionReference, ShortHighPressurePeaksInCavityA) {
     }
     EXPECT_GE(counted, 4u); // one per working cycle
 }
+
+INSTANTIATE_TEST_SUITE_P(Models, PercussionBehaviour, ::testing::Values("reference.hmf", "signal_ports.hmf"),
+                         [](const auto& param) {
+                             const std::string n = param.param;
+                             return n.substr(0, n.find('.'));
+                         });
