@@ -1,7 +1,8 @@
 #pragma once
 // The end of every element kernel: scatter the nodal forces of the live lanes, record the block's
 // energy increments and its smallest stable step (negative when an element has a non-positive or
-// non-finite volume: the solver then names it).
+// non-finite volume: the solver then names it). A dead lane (only in a group's last block)
+// repeats the block's first element: it has weight 0 and cannot lower the block's step.
 
 #include "fe/element/ElementGroup.hpp"
 #include "fe/element/Gather.hpp"
@@ -10,18 +11,28 @@
 
 namespace koppla::fe {
 
+// 1 for a live lane, 0 for a dead one.
+KOPPLA_FE_INLINE void laneWeights(const ElementGroup& g, int b, Lanes& w) {
+    for (int l = 0; l < kLanes; ++l) w[l] = g.live(b, l) ? 1.0 : 0.0;
+}
+
+// sum_l w_l x_l, lane after lane.
+KOPPLA_FE_INLINE double laneSum(const Lanes& w, const Lanes& x) {
+    double sum = 0.0;
+    for (int l = 0; l < kLanes; ++l) sum += w[l] * x[l];
+    return sum;
+}
+
 template <int Npe>
 KOPPLA_FE_INLINE void finishBlock(ElementGroup& g, int b, const KernelState& s, const std::int32_t* conn,
-                        const double (&fNode)[Npe][3][kLanes], const Lanes& V,
+                        const double (&fNode)[Npe][3][kLanes], const Lanes& weight, const Lanes& V,
                         const Lanes& dtElement, double eInternal, double eHourglass,
                         double eDamping) {
     double dtMin = 1e300;
     int critical = -1;
-    bool live[kLanes];
-    for (int l = 0; l < kLanes; ++l) live[l] = g.live(b, l);
-    for (int n = 0; n < Npe; ++n) scatterAddTriples(s.f, conn + n * kLanes, fNode[n], live);
+    for (int n = 0; n < Npe; ++n) scatterAddTriples(s.f, conn + n * kLanes, fNode[n], weight);
     for (int l = 0; l < kLanes; ++l) {
-        if (!live[l]) continue;
+        if (weight[l] == 0.0) continue;
         const int e = g.elements[std::size_t(b) * kLanes + std::size_t(l)];
         if (!(V[l] > 0.0) || !(dtElement[l] > 0.0)) {
             if (dtMin > 0.0) critical = e;

@@ -9,7 +9,7 @@ namespace koppla::fe {
 
 namespace {
 
-constexpr int kChunkBlocks = 32; // 128 elements: a compact patch whose nodes fit in L1/L2
+constexpr int kChunkBlocks = 128 / kLanes; // 128 elements: a compact patch whose nodes fit in L1/L2
 
 // Interleaves the low 21 bits of three integers (a Morton code).
 std::uint64_t spread(std::uint64_t v) {

@@ -27,6 +27,8 @@ template <HourglassKind Hg>
 void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoefficients& dc) {
     const double dt = s.dt; // a local: the stores to double arrays below could alias s.dt
     const std::int32_t* conn = &g.nodes[std::size_t(b) * 8 * kLanes];
+    Lanes weight;
+    laneWeights(g, b, weight);
     ModeLanes X, Vel, a, w, gr;
     for (int i = 0; i < 8; ++i) {
         gatherTriples(s.x, conn + i * kLanes, X[i]);
@@ -40,13 +42,13 @@ void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoe
 
     const ElasticConstants& m = g.material;
     const double lambda = m.lambda, twoMu = 2.0 * m.mu;
-    Lanes invV, lOverC, dtElement;
+    Lanes invV, len, dtElement;
+    const double invStepSpeed = 1.0 / g.stepWaveSpeed;
     KOPPLA_FE_LANES {
         invV[l] = 1.0 / V[l];
         // L = V / A_max (Hallquist; OpenRadioss sdlen3.F): the element's stable step is L / c.
-        const double len = V[l] / std::sqrt(area2[l]);
-        lOverC[l] = len / m.waveSpeed;
-        dtElement[l] = len / g.stepWaveSpeed;
+        len[l] = V[l] / std::sqrt(area2[l]);
+        dtElement[l] = len[l] * invStepSpeed;
     }
 
     MatrixLanes L, Lm, R;
@@ -67,15 +69,16 @@ void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoe
 
     // Energies over the step: power per unit volume times the midpoint volume V^n det(I - dt/2 L).
     double energyInternal = 0.0, energyHourglass = 0.0, energyDamping = 0.0;
-    for (int l = 0; l < kLanes; ++l)
-        if (g.live(b, l)) energyInternal += work[l] * V[l] * detA[l];
+    for (int l = 0; l < kLanes; ++l) energyInternal += weight[l] * work[l] * V[l] * detA[l];
 
     StressLanes total;
     for (int cpt = 0; cpt < 6; ++cpt) KOPPLA_FE_LANES total[cpt][l] = sigma[cpt][l];
     if (g.stiffnessDamping > 0.0 || dc.branches > 0) {
+        Lanes lOverC;
+        const double invSpeed = 1.0 / m.waveSpeed;
+        KOPPLA_FE_LANES lOverC[l] = len[l] * invSpeed;
         addDampingStress(g, b, dc, d, R, dt, lOverC, total, work);
-        for (int l = 0; l < kLanes; ++l)
-            if (g.live(b, l)) energyDamping += work[l] * V[l] * detA[l];
+        for (int l = 0; l < kLanes; ++l) energyDamping += weight[l] * work[l] * V[l] * detA[l];
         // Stiffness-proportional damping lowers the stability limit to
         // (2 / omega_max) (sqrt(1 + zeta^2) - zeta) with zeta = COEF at omega_max.
         const double z = g.stiffnessDamping, factor = std::sqrt(1.0 + z * z) - z;
@@ -94,6 +97,7 @@ void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoe
     if constexpr (Hg != HourglassKind::None) {
         const double* coef = &g.hourglassCoef[std::size_t(b) * kLanes];
         double q[8][3][kLanes];
+        Lanes hgWork = {};
         for (int k = 4; k < 8; ++k)
             for (int i = 0; i < 3; ++i) KOPPLA_FE_LANES {
                     double rate = w[k][i][l];
@@ -123,24 +127,21 @@ void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoe
                     Q[k][1][l] = n1;
                     Q[k][2][l] = n2;
                     // Stored energy: the trapezoidal work of Q along the hourglass rate.
-                    work[l] = 0.5 * dt *
-                              ((r0 + n0) * q[k][0][l] + (r1 + n1) * q[k][1][l] +
-                               (r2 + n2) * q[k][2][l]);
+                    hgWork[l] += 0.5 * dt *
+                                 ((r0 + n0) * q[k][0][l] + (r1 + n1) * q[k][1][l] +
+                                  (r2 + n2) * q[k][2][l]);
                 }
-                for (int l = 0; l < kLanes; ++l)
-                    if (g.live(b, l)) energyHourglass += work[l];
             }
         } else {
             for (int k = 4; k < 8; ++k) {
                 KOPPLA_FE_LANES {
                     for (int i = 0; i < 3; ++i) Q[k][i][l] = coef[l] * q[k][i][l];
-                    work[l] = dt * (Q[k][0][l] * q[k][0][l] + Q[k][1][l] * q[k][1][l] +
-                                      Q[k][2][l] * q[k][2][l]);
+                    hgWork[l] += dt * (Q[k][0][l] * q[k][0][l] + Q[k][1][l] * q[k][1][l] +
+                                       Q[k][2][l] * q[k][2][l]);
                 }
-                for (int l = 0; l < kLanes; ++l)
-                    if (g.live(b, l)) energyHourglass += work[l];
             }
         }
+        energyHourglass = laneSum(weight, hgWork);
         if constexpr (Hg != HourglassKind::StandardViscous)
             for (int i = 0; i < 3; ++i)
                 for (int j = 0; j < 3; ++j) KOPPLA_FE_LANES {
@@ -169,7 +170,7 @@ void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoe
         walshInverse(F, out);
         for (int n = 0; n < 8; ++n) KOPPLA_FE_LANES fNode[n][i][l] = out[n][l];
     }
-    finishBlock(g, b, s, conn, fNode, V, dtElement, energyInternal, energyHourglass, energyDamping);
+    finishBlock(g, b, s, conn, fNode, weight, V, dtElement, energyInternal, energyHourglass, energyDamping);
 }
 
 template <HourglassKind Hg>

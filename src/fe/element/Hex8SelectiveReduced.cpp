@@ -26,6 +26,8 @@ using namespace hex;
 void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoefficients& dc) {
     const double dt = s.dt; // a local: the stores to double arrays below could alias s.dt
     const std::int32_t* conn = &g.nodes[std::size_t(b) * 8 * kLanes];
+    Lanes weight;
+    laneWeights(g, b, weight);
     ModeLanes X, Vel, a, w, gr;
     for (int i = 0; i < 8; ++i) {
         gatherTriples(s.x, conn + i * kLanes, X[i]);
@@ -87,14 +89,12 @@ void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoe
         work[l] = 0.5 * dt * (old + nw) * trD * V[l] * detB[l]; // (sigma_m I) : D = sigma_m tr D
         for (int c = 0; c < 3; ++c) total[c][l] = nw;
     }
-    for (int l = 0; l < kLanes; ++l)
-        if (g.live(b, l)) eInternal += work[l];
+    for (int l = 0; l < kLanes; ++l) eInternal += weight[l] * work[l];
     if (g.stiffnessDamping > 0.0 || dc.branches > 0) {
         StressLanes d;
         rateOfDeformation(Lbm, d);
         addDampingStress(g, b, dc, d, Rb, dt, lOverC, total, work);
-        for (int l = 0; l < kLanes; ++l)
-            if (g.live(b, l)) eDamping += work[l] * V[l] * detB[l];
+        for (int l = 0; l < kLanes; ++l) eDamping += weight[l] * work[l] * V[l] * detB[l];
         const double z = g.stiffnessDamping, factor = std::sqrt(1.0 + z * z) - z;
         KOPPLA_FE_LANES dtElement[l] *= factor;
     }
@@ -161,8 +161,7 @@ void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoe
                        2.0 * ((o3 + n3) * d3 + (o4 + n4) * d4 + (o5 + n5) * d5)) *
                       detJ[l] * detB[l];
         }
-        for (int l = 0; l < kLanes; ++l)
-            if (g.live(b, l)) eInternal += work[l];
+        for (int l = 0; l < kLanes; ++l) eInternal += weight[l] * work[l];
         // P = det J s J^{-T} = s adj(J)^T: P_ik = sum_j s_ij adj_kj; then the Walsh sums.
         for (int i = 0; i < 3; ++i) {
             const double* s0 = sp[row[i][0]];
@@ -199,7 +198,7 @@ void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoe
         walshInverse(Fi, out);
         for (int n = 0; n < 8; ++n) KOPPLA_FE_LANES fNode[n][i][l] = out[n][l];
     }
-    finishBlock(g, b, s, conn, fNode, V, dtElement, eInternal, 0.0, eDamping);
+    finishBlock(g, b, s, conn, fNode, weight, V, dtElement, eInternal, 0.0, eDamping);
 }
 
 } // namespace

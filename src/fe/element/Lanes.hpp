@@ -6,7 +6,13 @@
 
 namespace koppla::fe {
 
-inline constexpr int kLanes = 4;
+// KOPPLA_FE_LANE_COUNT comes from the build (src/fe/solver/CMakeLists.txt: 8 where the kernels
+// are compiled for AVX-512, else 4); every file that sees the element layout must agree on it.
+#ifndef KOPPLA_FE_LANE_COUNT
+#error "KOPPLA_FE_LANE_COUNT is not defined: link koppla::fe, which defines it"
+#endif
+inline constexpr int kLanes = KOPPLA_FE_LANE_COUNT;
+static_assert(kLanes == 4 || kLanes == 8, "the element kernels are written for 4 or 8 lanes");
 
 using Lanes = double[kLanes];
 

@@ -18,6 +18,8 @@ namespace {
 void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoefficients& dc) {
     const double dt = s.dt; // a local: the stores to double arrays below could alias s.dt
     const std::int32_t* conn = &g.nodes[std::size_t(b) * 4 * kLanes];
+    Lanes weight;
+    laneWeights(g, b, weight);
     double X[4][3][kLanes], Vel[4][3][kLanes];
     for (int i = 0; i < 4; ++i) {
         gatherTriples(s.x, conn + i * kLanes, X[i]);
@@ -78,14 +80,12 @@ void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoe
     double (*sigma)[kLanes] = reinterpret_cast<double (*)[kLanes]>(&g.stress[std::size_t(b) * 6 * kLanes]);
     updateHooke(R, d, dt, m.lambda, 2.0 * m.mu, 1.0, dt, sigma, work);
     double eInternal = 0.0, eDamping = 0.0;
-    for (int l = 0; l < kLanes; ++l)
-        if (g.live(b, l)) eInternal += work[l] * V[l] * detA[l];
+    for (int l = 0; l < kLanes; ++l) eInternal += weight[l] * work[l] * V[l] * detA[l];
     StressLanes total;
     for (int c = 0; c < 6; ++c) KOPPLA_FE_LANES total[c][l] = sigma[c][l];
     if (g.stiffnessDamping > 0.0 || dc.branches > 0) {
         addDampingStress(g, b, dc, d, R, dt, lOverC, total, work);
-        for (int l = 0; l < kLanes; ++l)
-            if (g.live(b, l)) eDamping += work[l] * V[l] * detA[l];
+        for (int l = 0; l < kLanes; ++l) eDamping += weight[l] * work[l] * V[l] * detA[l];
         const double z = g.stiffnessDamping, factor = std::sqrt(1.0 + z * z) - z;
         KOPPLA_FE_LANES dtElement[l] *= factor;
     }
@@ -99,7 +99,7 @@ void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoe
                 fNode[n][c][l] = -V[l] * (sx[c][0] * G[n][0][l] + sx[c][1] * G[n][1][l] +
                                           sx[c][2] * G[n][2][l]);
     }
-    finishBlock(g, b, s, conn, fNode, V, dtElement, eInternal, 0.0, eDamping);
+    finishBlock(g, b, s, conn, fNode, weight, V, dtElement, eInternal, 0.0, eDamping);
 }
 
 } // namespace

@@ -18,9 +18,12 @@ koppla_add_library(fe
   DEPENDS koppla::core OpenMP::OpenMP_CXX)
 # The element kernels are written as short loops over SIMD lanes; -O3 lets GCC vectorise them
 # whatever the build type, and sqrt without errno keeps those loops vectorisable (no result bit
-# changes). KOPPLA_FE_SIMD_ARCH (default: x86-64-v3, i.e. AVX2 + FMA, when this machine has
-# them) compiles the kernels for 4-wide double vectors; empty: the compiler's default target.
-# (-ftree-slp-vectorize undoes the top level's Release-wide -fno-tree-slp-vectorize for these files.)
+# changes). (-ftree-slp-vectorize undoes the top level's Release-wide -fno-tree-slp-vectorize for
+# these files.) KOPPLA_FE_SIMD_ARCH is the -march of the kernel files, chosen from this machine
+# when not given: x86-64-v4 (AVX-512) where the CPU has it, x86-64-v3 (AVX2 + FMA) where it has
+# those, else the compiler's default (empty). KOPPLA_FE_LANES is the number of elements computed
+# together: 8 (one 512-bit vector of doubles per quantity) with x86-64-v4, else 4. The lane count
+# changes the data layout, so it is a definition of the whole library and its users.
 set(KOPPLA_FE_KERNEL_OPTIONS -O3 -fno-math-errno -fno-trapping-math -ftree-slp-vectorize)
 if(NOT DEFINED KOPPLA_FE_SIMD_ARCH)
   set(_arch "")
@@ -28,13 +31,39 @@ if(NOT DEFINED KOPPLA_FE_SIMD_ARCH)
     file(READ /proc/cpuinfo _cpuinfo)
     if(_cpuinfo MATCHES " avx2 " AND _cpuinfo MATCHES " fma ")
       set(_arch "x86-64-v3")
+      set(_v4 TRUE)
+      foreach(_flag avx512f avx512dq avx512cd avx512bw avx512vl)
+        if(NOT _cpuinfo MATCHES " ${_flag} ")
+          set(_v4 FALSE)
+        endif()
+      endforeach()
+      if(_v4)
+        set(_arch "x86-64-v4")
+      endif()
     endif()
   endif()
   set(KOPPLA_FE_SIMD_ARCH "${_arch}" CACHE STRING "-march for the FE element kernels (empty: default)")
 endif()
+if(NOT DEFINED KOPPLA_FE_LANES)
+  set(_lanes 4)
+  if(KOPPLA_FE_SIMD_ARCH MATCHES "x86-64-v4|avx512|native")
+    set(_lanes 8)
+  endif()
+  set(KOPPLA_FE_LANES "${_lanes}" CACHE STRING "elements per SIMD block of the FE kernels (4 or 8)")
+endif()
+if(NOT KOPPLA_FE_LANES MATCHES "^(4|8)$")
+  message(FATAL_ERROR "KOPPLA_FE_LANES must be 4 or 8, not '${KOPPLA_FE_LANES}'")
+endif()
 if(KOPPLA_FE_SIMD_ARCH)
   list(APPEND KOPPLA_FE_KERNEL_OPTIONS -march=${KOPPLA_FE_SIMD_ARCH})
+  if(KOPPLA_FE_LANES EQUAL 8)
+    # Eight lanes of doubles are one 512-bit register: tell GCC to use them (its generic tuning
+    # prefers 256-bit vectors, which would split every lane loop in two).
+    list(APPEND KOPPLA_FE_KERNEL_OPTIONS -mprefer-vector-width=512)
+  endif()
 endif()
+message(STATUS "koppla FE kernels: -march=${KOPPLA_FE_SIMD_ARCH}, ${KOPPLA_FE_LANES} lanes")
+target_compile_definitions(koppla_fe PUBLIC KOPPLA_FE_LANE_COUNT=${KOPPLA_FE_LANES})
 set_source_files_properties(
   ${KOPPLA_FE_DIR}/element/Hex8Reduced.cpp
   ${KOPPLA_FE_DIR}/element/Hex8SelectiveReduced.cpp
