@@ -30,7 +30,9 @@ KOPPLA_FE_INLINE void finishBlock(ElementGroup& g, int b, const KernelState& s, 
                         double eDamping) {
     double dtMin = 1e300;
     int critical = -1;
-    for (int n = 0; n < Npe; ++n) scatterAddTriples(s.f, conn + n * kLanes, fNode[n], weight);
+    const std::int32_t* target =
+        g.scatterNodes.empty() ? conn : &g.scatterNodes[std::size_t(b) * Npe * kLanes];
+    for (int n = 0; n < Npe; ++n) scatterAddTriples(s.f, target + n * kLanes, fNode[n], weight);
     for (int l = 0; l < kLanes; ++l) {
         if (weight[l] == 0.0) continue;
         const int e = g.elements[std::size_t(b) * kLanes + std::size_t(l)];

@@ -9,8 +9,6 @@ namespace koppla::fe {
 
 namespace {
 
-constexpr int kChunkBlocks = 128 / kLanes; // 128 elements: a compact patch whose nodes fit in L1/L2
-
 // Interleaves the low 21 bits of three integers (a Morton code).
 std::uint64_t spread(std::uint64_t v) {
     v &= 0x1fffff;
@@ -27,7 +25,6 @@ std::uint64_t spread(std::uint64_t v) {
 void buildBlocks(ElementGroup& g, const std::vector<int>& input,
                  const std::vector<std::array<int, 8>>& elementNodes, const std::vector<double>& x0) {
     const int npe = g.nodesPerElement;
-    const std::size_t nodeCount = x0.size() / 3;
     // Morton order of the element centres.
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
     std::vector<std::array<double, 3>> centre(input.size());
@@ -66,39 +63,8 @@ void buildBlocks(ElementGroup& g, const std::vector<int>& input,
                 g.nodes[(b * std::size_t(npe) + std::size_t(i)) * kLanes + std::size_t(l)] = elementNodes[std::size_t(e)][std::size_t(i)];
         }
     g.blockCount = int(blocks);
-    const int chunks = int((blocks + kChunkBlocks - 1) / kChunkBlocks);
-    g.chunkBegin.resize(std::size_t(chunks) + 1);
-    for (int k = 0; k <= chunks; ++k) g.chunkBegin[std::size_t(k)] = std::min(int(blocks), k * kChunkBlocks);
-
-    // Greedy first-fit colouring of the chunks: a bit per colour and node.
-    constexpr int kWords = 4; // up to 256 colours
-    std::vector<std::uint64_t> used(nodeCount * kWords, 0);
-    std::vector<int> colour(static_cast<std::size_t>(chunks));
-    int colours = 0;
-    for (int k = 0; k < chunks; ++k) {
-        std::uint64_t mask[kWords] = {};
-        auto forNodes = [&](auto&& fn) {
-            for (int b = g.chunkBegin[std::size_t(k)]; b < g.chunkBegin[std::size_t(k) + 1]; ++b)
-                for (int i = 0; i < npe * kLanes; ++i) fn(std::size_t(g.nodes[std::size_t(b) * std::size_t(npe) * kLanes + std::size_t(i)]));
-        };
-        forNodes([&](std::size_t n) {
-            for (int w = 0; w < kWords; ++w) mask[w] |= used[n * kWords + std::size_t(w)];
-        });
-        int c = -1;
-        for (int w = 0; w < kWords && c < 0; ++w)
-            if (~mask[w] != 0) c = 64 * w + __builtin_ctzll(~mask[w]);
-        KOPPLA_CHECK(c >= 0, "fe: part {}: more than 256 element colours (a very irregular mesh)", g.partIndex);
-        colour[std::size_t(k)] = c;
-        colours = std::max(colours, c + 1);
-        forNodes([&](std::size_t n) { used[n * kWords + std::size_t(c / 64)] |= std::uint64_t(1) << (c % 64); });
-    }
-    g.colourChunks.clear();
-    g.colourBegin.assign(1, 0);
-    for (int c = 0; c < colours; ++c) {
-        for (int k = 0; k < chunks; ++k)
-            if (colour[std::size_t(k)] == c) g.colourChunks.push_back(k);
-        g.colourBegin.push_back(int(g.colourChunks.size()));
-    }
+    g.partitionBegin = {0, g.blockCount};
+    g.scatterNodes.clear();
 
     const std::size_t nb = blocks;
     g.stress.assign(nb * std::size_t(g.stressPerLane) * kLanes, 0.0);

@@ -1,11 +1,11 @@
 #pragma once
 // A group of solid elements of one part: one formulation, one material, one hourglass control,
 // one damping. The element data live in blocks of kLanes elements ([block][component][lane]).
-// Elements are sorted along a space-filling (Morton) curve and cut into chunks of consecutive
-// blocks, spatially compact, that a thread computes in order while their nodes stay in cache.
-// Chunks are coloured so that no two chunks of a colour share a node: the chunks of a colour run
-// in parallel and add their forces to the nodes without conflicts, in an order that does not
-// depend on the number of threads.
+// Elements are sorted along a space-filling (Morton) curve, so that consecutive blocks are
+// spatially compact and their nodes stay in cache. With T threads the blocks are cut into T
+// contiguous partitions, one per thread (solver/Solver.cpp, "partitioned assembly"): a node that
+// elements of two partitions share gets its forces from each partition in a slot of its own,
+// summed after the element loop in partition order.
 
 #include "fe/element/Lanes.hpp"
 #include "fe/material/Elastic.hpp"
@@ -54,9 +54,11 @@ struct ElementGroup {
     std::vector<double> hourglassForce; // [block][mode 4][component 3][lane] (FbStiffness)
     std::vector<double> hourglassCoef;  // [block][lane]
     std::vector<double> branchStress;   // [block][branch][6][lane]
-    std::vector<int> chunkBegin;   // blocks of chunk k: [chunkBegin[k], chunkBegin[k+1])
-    std::vector<int> colourChunks; // chunks ordered by colour
-    std::vector<int> colourBegin;  // chunks of colour c: colourChunks[colourBegin[c] .. colourBegin[c+1])
+    // Partition p (thread p) computes the blocks [partitionBegin[p], partitionBegin[p+1]).
+    std::vector<int> partitionBegin;
+    // Where the kernels add each node's force ([block][node][lane], as `nodes`): the node's index,
+    // or for a node shared with another partition nodeCount + its slot. Empty with one partition.
+    std::vector<std::int32_t> scatterNodes;
 
     // Results of the last force evaluation, per block: energy increments (internal, hourglass,
     // damping) and the smallest stable time step of its elements (<= 0 when an element has a
@@ -65,13 +67,12 @@ struct ElementGroup {
     std::vector<double> blockTimeStep;
     std::vector<std::int32_t> blockCritical; // element index of the block's smallest step
 
-    int colourCount() const { return int(colourBegin.size()) - 1; }
     bool live(int block, int lane) const { return elements[block * kLanes + lane] >= 0; }
 };
 
 // Fills the blocks of a group with its elements (model indices; their node indices in
-// `elementNodes`, initial positions x0), in Morton order, cut into coloured chunks, and
-// allocates the state arrays (zero stress). Dead lanes of a block repeat its first element.
+// `elementNodes`, initial positions x0), in Morton order, and allocates the state arrays (zero
+// stress). Dead lanes of a block repeat its first element. One partition (all blocks).
 void buildBlocks(ElementGroup& group, const std::vector<int>& elements,
                  const std::vector<std::array<int, 8>>& elementNodes, const std::vector<double>& x0);
 

@@ -10,9 +10,6 @@
 #include <algorithm>
 #include <cmath>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace koppla::fe {
 
@@ -22,17 +19,29 @@ void Solver::Impl::throwInstability(const std::string& what) const {
 
 double Solver::Impl::elementForces(double dt) {
     KernelState st{x.data(), v.data(), f.data(), dt};
-    const int nt = std::max(1, options.threads);
-#pragma omp parallel num_threads(nt)
+    const int parts = int(groups.front().partitionBegin.size()) - 1;
+    const int shared = int(sharedNodes.size());
+    double* fs = f.data();
+    // Partitioned assembly: partition p's blocks on thread p, adding to their own nodes and to
+    // their slots of the shared ones; then each shared node's slots summed in partition order
+    // (one barrier per cycle).
+#pragma omp parallel num_threads(parts)
     {
-        for (auto& g : groups)
-            for (int c = 0; c < g.colourCount(); ++c) {
-#pragma omp for schedule(dynamic, 1)
-                for (int k = g.colourBegin[std::size_t(c)]; k < g.colourBegin[std::size_t(c) + 1]; ++k) {
-                    const int chunk = g.colourChunks[std::size_t(k)];
-                    computeBlocks(g, g.chunkBegin[std::size_t(chunk)], g.chunkBegin[std::size_t(chunk) + 1], st);
+#pragma omp for schedule(static, 1)
+        for (int p = 0; p < parts; ++p)
+            for (auto& g : groups)
+                computeBlocks(g, g.partitionBegin[std::size_t(p)], g.partitionBegin[std::size_t(p) + 1], st);
+#pragma omp for schedule(static)
+        for (int k = 0; k < shared; ++k) {
+            double* fn = fs + 3 * std::size_t(sharedNodes[std::size_t(k)]);
+            for (int slot = sharedSlotBegin[std::size_t(k)]; slot < sharedSlotBegin[std::size_t(k) + 1]; ++slot) {
+                double* fp = fs + 3 * (std::size_t(nodeCount) + std::size_t(slot));
+                for (int c = 0; c < 3; ++c) {
+                    fn[c] += fp[c];
+                    fp[c] = 0.0;
                 }
             }
+        }
     }
     // Serial reductions in block order: independent of the thread count.
     double dtMin = 1e300;
@@ -76,6 +85,7 @@ Solver::Solver(const Model& model, SolverOptions options) : _impl(std::make_uniq
     KOPPLA_CHECK(s.tssfac <= 1.0, "*CONTROL_TIMESTEP: TSSFAC {} > 1 is unstable", s.tssfac);
     s.buildMesh();
     s.buildParts();
+    s.buildPartitions();
     s.buildConstraints();
     s.buildInitialVelocities();
     s.buildLoads();
@@ -119,7 +129,7 @@ void Solver::step() {
     double dtNew = s.groups.empty() ? s.dtNext : s.tssfac * s.elementForces(dtOld);
     if (s.contact) {
         // dt: the step about to be taken (for the contact's stability limits).
-        s.contact->addForces(s.x, s.v, s.f, dtNew, s.options.threads);
+        s.contact->addForces(s.x, s.v, std::span(s.f).first(s.x.size()), dtNew, s.options.threads);
         const ContactEnergies ce = s.contact->energies();
         s.energy.contact = ce.penalty;
         s.contactDamping = ce.damping;
@@ -128,13 +138,15 @@ void Solver::step() {
     const double dtn = s.cycle == 0 ? 0.5 * dtNew : 0.5 * (dtOld + dtNew);
 
     // Velocities of the deformable nodes (v^{n-1/2} kept in vOld on the way).
-    const int nt = std::max(1, s.options.threads);
-    const int nf = int(s.freeNodes.size());
     double* v = s.v.data();
     double* f = s.f.data();
     double* vOld = s.vOld.data();
-#pragma omp parallel for num_threads(nt) schedule(static)
-    for (int k = 0; k < nf; ++k) {
+    const int* freeBegin = s.freeBegin.data();
+    const int parts = int(s.freeBegin.size()) - 1;
+    // Each partition's thread updates the nodes its elements wrote (still in its cache).
+#pragma omp parallel for num_threads(parts) schedule(static, 1)
+    for (int p = 0; p < parts; ++p)
+    for (int k = freeBegin[p]; k < freeBegin[p + 1]; ++k) {
         const int i = s.freeNodes[std::size_t(k)];
         const double w = dtn * s.invMass[std::size_t(i)];
         const std::uint8_t fx = s.fixed[std::size_t(i)];
@@ -200,8 +212,9 @@ void Solver::step() {
     const int* freeNodes = s.freeNodes.data();
     const double* mass = s.mass.data();
     if (fe) {
-#pragma omp parallel for num_threads(nt) schedule(static) reduction(+ : kinetic, work)
-        for (int k = 0; k < nf; ++k) {
+#pragma omp parallel for num_threads(parts) schedule(static, 1) reduction(+ : kinetic, work)
+        for (int p = 0; p < parts; ++p)
+        for (int k = freeBegin[p]; k < freeBegin[p + 1]; ++k) {
             const std::size_t j = 3 * std::size_t(freeNodes[k]);
             const double m0 = 0.5 * (vo[j] + v[j]), m1 = 0.5 * (vo[j + 1] + v[j + 1]), m2 = 0.5 * (vo[j + 2] + v[j + 2]);
             kinetic += 0.5 * mass[j / 3] * (m0 * m0 + m1 * m1 + m2 * m2);
@@ -213,8 +226,9 @@ void Solver::step() {
             }
         }
     } else {
-#pragma omp parallel for num_threads(nt) schedule(static) reduction(+ : kinetic)
-        for (int k = 0; k < nf; ++k) {
+#pragma omp parallel for num_threads(parts) schedule(static, 1) reduction(+ : kinetic)
+        for (int p = 0; p < parts; ++p)
+        for (int k = freeBegin[p]; k < freeBegin[p + 1]; ++k) {
             const std::size_t j = 3 * std::size_t(freeNodes[k]);
             const double m0 = 0.5 * (vo[j] + v[j]), m1 = 0.5 * (vo[j + 1] + v[j + 1]), m2 = 0.5 * (vo[j + 2] + v[j + 2]);
             kinetic += 0.5 * mass[j / 3] * (m0 * m0 + m1 * m1 + m2 * m2);

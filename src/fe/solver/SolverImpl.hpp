@@ -59,11 +59,16 @@ struct Solver::Impl {
     std::vector<std::uint8_t> fixed;    // bit c: translation c fixed (SPC)
     std::vector<int> nodeBody;          // rigid body index or -1
     std::vector<int> freeNodes;         // nodes integrated by the nodal loop (not rigid)
+    std::vector<int> freeBegin;         // partition p's free nodes: [freeBegin[p], freeBegin[p+1])
 
     // Elements
     std::vector<ElementGroup> groups;
     std::vector<int> elementGroup, elementSlot; // group index (-1: rigid) and block * kLanes + lane
     std::vector<double> elementVolumes, elementBulk;
+    // Partitioned assembly (one partition per thread): the nodes shared by partitions, each with
+    // its slots [sharedSlotBegin[k], sharedSlotBegin[k+1]) in partition order. A slot's force is
+    // f[3 (nodeCount + slot) + c]: f holds nodeCount + slots triples.
+    std::vector<int> sharedNodes, sharedSlotBegin;
 
     // Boundary conditions, loads, coupling, rigid bodies
     std::vector<NodeMotion> motions;
@@ -85,6 +90,7 @@ struct Solver::Impl {
     // Setup (SolverSetup.cpp)
     void buildMesh();
     void buildParts();
+    void buildPartitions();
     void buildConstraints();
     void buildInitialVelocities();
     void buildLoads();

@@ -335,6 +335,63 @@ void Solver::Impl::buildParts() {
         if (nodeBody[std::size_t(i)] < 0) freeNodes.push_back(i);
 }
 
+// Cuts every group's blocks into one contiguous run per thread (the Morton order keeps each run
+// compact) and gives each node that two partitions share a slot per partition, so that threads
+// never add to the same force triple; elementForces sums the slots in partition order. The
+// result depends on the thread count only through that order of the sums at shared nodes.
+void Solver::Impl::buildPartitions() {
+    const int parts = std::clamp(options.threads, 1, 64);
+    for (auto& g : groups) {
+        g.partitionBegin.resize(std::size_t(parts) + 1);
+        for (int p = 0; p <= parts; ++p)
+            g.partitionBegin[std::size_t(p)] = int(std::int64_t(g.blockCount) * p / parts);
+    }
+    f.assign(3 * std::size_t(nodeCount), 0.0);
+    sharedNodes.clear();
+    sharedSlotBegin.assign(1, 0);
+    freeBegin = {0, int(freeNodes.size())};
+    if (parts == 1) return;
+    std::vector<std::uint64_t> touched(std::size_t(nodeCount), 0);
+    auto forEntries = [&](auto&& fn) {
+        for (auto& g : groups) {
+            const std::size_t perBlock = std::size_t(g.nodesPerElement) * kLanes;
+            for (int p = 0; p < parts; ++p)
+                for (int b = g.partitionBegin[std::size_t(p)]; b < g.partitionBegin[std::size_t(p) + 1]; ++b)
+                    for (std::size_t i = std::size_t(b) * perBlock; i < std::size_t(b + 1) * perBlock; ++i) fn(g, p, i);
+        }
+    };
+    forEntries([&](ElementGroup& g, int p, std::size_t i) { touched[std::size_t(g.nodes[i])] |= std::uint64_t(1) << p; });
+    std::vector<int> firstSlot(std::size_t(nodeCount), -1);
+    for (int n = 0; n < nodeCount; ++n) {
+        const int count = __builtin_popcountll(touched[std::size_t(n)]);
+        if (count < 2) continue;
+        firstSlot[std::size_t(n)] = sharedSlotBegin.back();
+        sharedNodes.push_back(n);
+        sharedSlotBegin.push_back(sharedSlotBegin.back() + count);
+    }
+    forEntries([&](ElementGroup& g, int p, std::size_t i) {
+        if (g.scatterNodes.size() != g.nodes.size()) g.scatterNodes = g.nodes;
+        const auto n = std::size_t(g.nodes[i]);
+        if (firstSlot[n] < 0) return;
+        const std::uint64_t below = touched[n] & ((std::uint64_t(1) << p) - 1);
+        g.scatterNodes[i] = nodeCount + firstSlot[n] + __builtin_popcountll(below);
+    });
+    f.assign(3 * (std::size_t(nodeCount) + std::size_t(sharedSlotBegin.back())), 0.0);
+    // The nodal loops: a node belongs to the first partition that touches it (a node of no
+    // element to the first), so that each thread updates the nodes its elements wrote.
+    std::vector<std::vector<int>> owned(static_cast<std::size_t>(parts));
+    for (int n : freeNodes) {
+        const std::uint64_t t = touched[std::size_t(n)];
+        owned[t ? std::size_t(__builtin_ctzll(t)) : 0].push_back(n);
+    }
+    freeNodes.clear();
+    freeBegin.assign(1, 0);
+    for (const auto& list : owned) {
+        freeNodes.insert(freeNodes.end(), list.begin(), list.end());
+        freeBegin.push_back(int(freeNodes.size()));
+    }
+}
+
 void Solver::Impl::buildConstraints() {
     for (int i = 0; i < nodeCount; ++i) fixed[std::size_t(i)] |= translationMask(model.nodes[std::size_t(i)].tc);
     for (const Spc& s : model.spcs) {

@@ -1,10 +1,15 @@
-// Results do not depend on the number of OpenMP threads: the element chunks of one colour share
-// no node, and every reduction runs in a fixed order, so 1 and 2 threads agree bit for bit.
+// Results do not depend on the number of OpenMP threads beyond round-off: with T threads the
+// elements are cut into T partitions, and a node that partitions share sums its partitions' forces
+// in a fixed order, which differs from the one-thread order only in how the additions associate.
+// A lost or doubled contribution at a shared node would show at the size of the forces.
 
 #include "FeTestSupport.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace koppla::fe {
@@ -38,27 +43,43 @@ Model twoPartModel() {
     return m;
 }
 
-TEST(FeThreads, OneAndTwoThreadsAgreeBitForBit) {
+// The largest |a - b| over the largest |a|.
+double relativeDifference(const std::vector<double>& a, const std::vector<double>& b) {
+    double diff = 0.0, scale = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        diff = std::max(diff, std::abs(a[i] - b[i]));
+        scale = std::max(scale, std::abs(a[i]));
+    }
+    return diff / scale;
+}
+
+TEST(FeThreads, OneTwoAndThreeThreadsAgreeToRoundOff) {
     const Model m = twoPartModel();
-    std::vector<double> x[2], v[2], st[2];
-    Energies e[2];
-    for (int t = 0; t < 2; ++t) {
+    constexpr int kRuns = 3;
+    std::vector<double> u[kRuns], v[kRuns], st[kRuns];
+    Energies e[kRuns];
+    for (int t = 0; t < kRuns; ++t) {
         SolverOptions opt;
         opt.threads = t + 1;
         Solver s(m, opt);
         for (int i = 0; i < 60; ++i) s.step();
-        x[t].assign(s.positions().begin(), s.positions().end());
+        for (std::size_t i = 0; i < s.positions().size(); ++i) u[t].push_back(s.positions()[i] - s.initialPositions()[i]);
         v[t].assign(s.velocities().begin(), s.velocities().end());
         st[t].resize(6 * m.solids.size());
         s.elementStresses(st[t]);
         e[t] = s.energies();
     }
-    EXPECT_EQ(x[0], x[1]);
-    EXPECT_EQ(v[0], v[1]);
-    EXPECT_EQ(st[0], st[1]);
-    EXPECT_DOUBLE_EQ(e[0].internal, e[1].internal);
-    // Kinetic energy is a parallel sum: equal to round-off.
-    EXPECT_NEAR(e[0].kinetic, e[1].kinetic, 1e-12 * e[0].kinetic);
+    for (int t = 1; t < kRuns; ++t) {
+        const double du = relativeDifference(u[0], u[t]), dv = relativeDifference(v[0], v[t]),
+                     ds = relativeDifference(st[0], st[t]);
+        std::printf("[ measured ] %d threads against 1: displacement %.2e, velocity %.2e, stress %.2e (relative)\n",
+                    t + 1, du, dv, ds);
+        EXPECT_LT(du, 1e-11); // x^n - x^0: the round-off of |x| ~ 0.1 m on u ~ 1e-4 m
+        EXPECT_LT(dv, 1e-12);
+        EXPECT_LT(ds, 1e-12);
+        EXPECT_NEAR(e[0].internal, e[t].internal, 1e-12 * e[0].internal);
+        EXPECT_NEAR(e[0].kinetic, e[t].kinetic, 1e-12 * e[0].kinetic);
+    }
 }
 
 } // namespace

@@ -268,7 +268,8 @@ TEST(Impact, TiedNonMatchingBlocksCarryAWaveAsOneBar) {
 
 TEST(Impact, ThreadCountDoesNotChangeAnImpact) {
     // The short-bar impact with VDC 20 on 1 and 2 threads: contact forces are summed in a fixed
-    // order, so (with the solver's own deterministic assembly) the states are bit-identical.
+    // order and the solver's partitioned assembly differs from one thread only in how the sums at
+    // shared nodes associate, so the states agree to round-off.
     const double L = 0.05, v0 = 10.0, gap = 1e-6;
     const Body a = bar(-L - gap, L, 0.3), b = bar(0.0, L, 0.3);
     Model m = twoBodyModel(a, b, Contact::Kind::AutomaticSurfaceToSurface, 20.0, 1.0);
@@ -281,8 +282,15 @@ TEST(Impact, ThreadCountDoesNotChangeAnImpact) {
         s1.step();
         s2.step();
     }
-    const auto x1 = s1.positions(), x2 = s2.positions();
-    for (std::size_t i = 0; i < x1.size(); ++i) ASSERT_EQ(x1[i], x2[i]) << "component " << i;
-    EXPECT_EQ(s1.energies().contact, s2.energies().contact);
+    const auto x0 = s1.initialPositions(), x1 = s1.positions(), x2 = s2.positions();
+    double diff = 0.0, scale = 0.0;
+    for (std::size_t i = 0; i < x1.size(); ++i) {
+        diff = std::max(diff, std::abs(x1[i] - x2[i]));
+        scale = std::max(scale, std::abs(x1[i] - x0[i]));
+    }
+    std::printf("2 threads against 1: displacement %.2e (relative), contact energy %.6e / %.6e J\n",
+                diff / scale, s1.energies().contact, s2.energies().contact);
+    EXPECT_LT(diff, 1e-10 * scale); // x^n carries the round-off of |x| ~ 0.1 m on u ~ 1e-5 m
+    EXPECT_NEAR(s1.energies().contact, s2.energies().contact, 1e-9 * s1.energies().contact);
     EXPECT_GT(s1.energies().contact, 0.0);
 }
