@@ -37,7 +37,7 @@ struct Surface {
 
 struct ContactSet::Impl {
     std::vector<int> contactNodes; // local -> global node index
-    std::vector<double> xL, vL, vLast, vMean, mL, xPrev, xSearch, fp, fd, fpPrev, fdPrev;
+    std::vector<double> xL, vL, vLast, vMean, vPredicted, mL, xPrev, xSearch, fp, fd, fpPrev, fdPrev;
     std::vector<SlidingSide> sliding;
     std::vector<TiedSide> tied;
     double margin = 0.0;
@@ -206,6 +206,7 @@ void ContactSet::Impl::build(const Model& model, const ContactMesh& mesh, double
     vL.assign(3 * nl, 0.0);
     vLast.assign(3 * nl, 0.0);
     vMean.assign(3 * nl, 0.0);
+    vPredicted.assign(3 * nl, 0.0);
     mL.resize(nl);
     for (std::size_t l = 0; l < nl; ++l) {
         mL[l] = mesh.nodeMasses[contactNodes[l]];
@@ -286,9 +287,16 @@ void ContactSet::addForces(std::span<const double> x, std::span<const double> v,
             m.xL[3 * l + a] = x[3 * m.contactNodes[l] + a];
             m.vL[3 * l + a] = v[3 * m.contactNodes[l] + a];
         }
-    // The dampers see the mean of the last two half-step velocities (docs/theory/contact.md §3):
-    // an odd-even (Nyquist) oscillation of the mesh has zero mean, so the explicit damper cannot
-    // feed it, while the contact's own motion is damped as asked.
+    // The sliding contacts' dampers are implicit (PenaltyLaw.hpp): they act on the velocities
+    // v^{n+1/2} that the forces so far in f (the elements') would give, v + dt f / m.
+    for (std::int64_t l = 0; l < nl; ++l) {
+        const double w = m.mL[std::size_t(l)] > 0.0 ? dt / m.mL[std::size_t(l)] : 0.0;
+        for (int a = 0; a < 3; ++a)
+            m.vPredicted[3 * l + a] = m.vL[3 * l + a] + w * f[3 * m.contactNodes[l] + a];
+    }
+    // The tied contacts' dampers (explicit) see the mean of the last two half-step velocities
+    // (docs/theory/contact.md §5): an odd-even (Nyquist) oscillation of the mesh has zero mean, so
+    // the damper cannot feed it.
     if (!m.searched) m.vLast = m.vL;
     for (std::size_t i = 0; i < m.vL.size(); ++i) m.vMean[i] = 0.5 * (m.vL[i] + m.vLast[i]);
     std::swap(m.vLast, m.vL); // vLast: this call's velocities, for the next call
@@ -316,7 +324,7 @@ void ContactSet::addForces(std::span<const double> x, std::span<const double> v,
     std::fill(m.fd.begin(), m.fd.end(), 0.0);
     m.active = 0;
     for (auto& s : m.sliding) {
-        s.compute(m.xL, m.vMean, m.mL, dt, threads);
+        s.compute(m.xL, m.vLast, m.vPredicted, m.mL, dt, threads); // vLast: this call's v
         s.scatter(m.fp, m.fd);
         m.active += s.activeCount();
     }

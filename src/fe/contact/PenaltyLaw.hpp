@@ -33,29 +33,41 @@ inline double stableStiffness(double k, double m1, double m2, double dt) {
     return std::min(k, kStiffnessStabilityLimit * mStar / (dt * dt));
 }
 
-// The damper acts on the velocities of the last half steps (explicit). With a damper c on a mass
-// m, central differences are stable only for (omega dt)^2 + 2 c dt / m <= 4, omega the highest
-// frequency of the mesh there (omega dt up to 1.8 at TSSFAC 0.9): the damper eats the element's
-// stability margin, (4 - 1.8^2) / 2 = 0.38 in c dt / m. The coefficient used is
-// c / (1 + c dt / (gamma m*)), m* = m1 m2 / (m1 + m2): equal to c for c dt << m*, never above
-// gamma m* / dt. Per node, two dampers (two-way) on equal masses give c dt / m <= gamma = 0.2;
-// VDC saturates instead of destabilising (docs/theory/contact.md §3).
-inline constexpr double kDampingStabilityLimit = 0.2;
-inline double stableDamping(double c, double m1, double m2, double dt) {
-    if (c <= 0.0 || dt <= 0.0) return c;
+// The damper over the step (docs/theory/contact.md §3), in the central-difference form of a
+// dashpot: it acts on the relative normal velocity at t^n, the mean of v^{n-1/2} (vNow) and
+// v^{n+1/2}, where v^{n+1/2} = vStar + S dt F / m* includes the damper itself. vStar is the pair's
+// relative velocity at the end of the step predicted without the damper (from the element forces
+// and the pair's spring), m* = m1 m2 / (m1 + m2), S = 2 dampers on the same relative motion (the
+// two sides of a two-way contact). With a = c dt / m*:
+//   F = -c (vNow + vStar) / 2 / (1 + S a / 2).
+// For a pure dashpot the relative velocity decays by (1 - S a / 2) / (1 + S a / 2) per step,
+// second-order close to exp(-S a) and never growing, so VDC needs no stability cap; only where
+// S a > 2 would that ratio turn negative, and there F is limited to stopping the relative motion.
+inline constexpr double kDamperSides = 2.0;
+inline double dampingForce(double c, double vNow, double vStar, double m1, double m2, double dt) {
+    if (c <= 0.0) return 0.0;
     const double mStar = m1 * m2 / (m1 + m2);
-    return c / (1.0 + c * dt / (kDampingStabilityLimit * mStar));
+    const double half = 0.5 * kDamperSides * c * dt / mStar;
+    const double F = -0.5 * c * (vNow + vStar) / (1.0 + half);
+    if (dt > 0.0 && half > 1.0) {
+        const double stop = -mStar * vStar / (kDamperSides * dt); // brings v^{n+1/2} to zero
+        if (std::fabs(F) > std::fabs(stop)) return stop;
+    }
+    return F;
 }
 
+// The tied contact's damper (explicit, on the mean of the last two half-step velocities): made
+// stable by c / (1 + c dt / (gamma m*)) (docs/theory/contact.md §5).
+inline constexpr double kDampingStabilityLimit = 0.2;
+
 // Normal force magnitude on the node, split into the spring part k d (d > 0 the penetration) and
-// the damper part -c vn (vn the normal relative velocity, < 0 approaching, so the damper pushes
-// while approaching and pulls while separating). The sum is cut off at zero: contact never pulls;
-// the cut is charged to the damper, so the spring force stays k d.
+// the damper part (pushes while approaching, pulls while separating). The sum is cut off at zero:
+// contact never pulls; the cut is charged to the damper, so the spring force stays k d.
 struct NormalForce {
     double penalty = 0.0, damping = 0.0;
 };
-inline NormalForce normalForce(double k, double d, double c, double vn) {
-    NormalForce f{k * d, -c * vn};
+inline NormalForce normalForce(double k, double d, double damping) {
+    NormalForce f{k * d, damping};
     if (f.penalty + f.damping < 0.0) f.damping = -f.penalty;
     return f;
 }

@@ -52,7 +52,8 @@ void SlidingSide::search(const std::vector<double>& xL, double margin, int threa
     _fd.assign(nodes.size(), 0.0);
 }
 
-void SlidingSide::compute(const std::vector<double>& xL, const std::vector<double>& vL,
+void SlidingSide::compute(const std::vector<double>& xL, const std::vector<double>& vNow,
+                          const std::vector<double>& vL,
                           const std::vector<double>& mL, double dt, int threads) {
     const auto nNode = static_cast<std::int64_t>(nodes.size());
     // Node normals: the area-weighted mean of the own segments' normals (fixed order).
@@ -135,8 +136,18 @@ void SlidingSide::compute(const std::vector<double>& xL, const std::vector<doubl
         const double vn = dot(sub(at(vL, node), vs), bestProj.normal);
         const double k =
             stableStiffness(std::min(segmentStiffness[best], nodeStiffness[i]), mL[node], ms, dt);
-        const double c = stableDamping(dampingCoefficient(vdc, k, mL[node], ms), mL[node], ms, dt);
-        const NormalForce f = normalForce(k, bestDepth, c, vn);
+        // vL: the velocities predicted for the end of the step without the contact forces; the
+        // pair's spring adds dt k d / m* to the relative velocity before the damper acts.
+        const double c = dampingCoefficient(vdc, k, mL[node], ms);
+        double damper = 0.0;
+        if (c > 0.0) {
+            V3 vs0{0, 0, 0};
+            for (int j = 0; j < 4; ++j) vs0 = add(vs0, scale(at(vNow, sn[j]), N[j]));
+            const double vn0 = dot(sub(at(vNow, node), vs0), bestProj.normal);
+            const double vStar = vn + dt * k * bestDepth * (mL[node] + ms) / (mL[node] * ms);
+            damper = dampingForce(c, vn0, vStar, mL[node], ms, dt);
+        }
+        const NormalForce f = normalForce(k, bestDepth, damper);
         _N[i] = N;
         _normal[i] = bestProj.normal;
         _fp[i] = f.penalty;

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <vector>
 
 using namespace koppla::fe;
 using namespace koppla::fe::contact::testing;
@@ -205,6 +207,118 @@ TEST(Impact, RigidMassOnALongBarFollowsTheImpedanceSolution) {
     std::printf("momentum transferred %.4g kg m/s, 1D rigid-contact theory %.4g\n", transferred,
                 theory);
     EXPECT_REL_NEAR(transferred, theory, 0.02);
+}
+
+// The rigid striker of RigidMassOnALongBar... with VDC: each node pair gets a dashpot
+// c = VDC/100 * 2 min(m1, m2) omega, omega = sqrt(k (m1 + m2) / (m1 m2)) (the LS-DYNA definition,
+// from the two nodes' lumped masses), in parallel with its spring. The interface is then k_i
+// parallel c_i (sums over the 81 face-node pairs, two-way), in series with the bar's end Z:
+//   M V' = -F,  F = k_i u + c_i (V - F / Z)  (no pull: F >= 0),  u' = V - F / Z,
+// integrated by RK4 with a step 1/400 of the FE one, with the dashpot's dissipation.
+struct StrikerWithVdc {
+    double worst = 0.0;        // largest |V_FE - V| over the run, of v0
+    double apart = 0.0;        // largest |V - V_undamped|, of v0
+    double feDamping = 0.0;    // contact damping energy of the FE run, J
+    double dashpotWork = 0.0;  // the same of the spring-dashpot solution, J
+    double ci = 0.0, Z = 0.0, ki = 0.0;
+};
+
+StrikerWithVdc strikerWithVdc(double vdc, double tssfac) {
+    const double L = 0.4, v0 = 5.0, gap = 1e-7, M = 1.0, c0 = std::sqrt(kE / kRho);
+    Body striker = bar(-kWidth - gap, kWidth, 0.0);
+    striker.material.kind = Material::Kind::Rigid;
+    striker.material.rho = M / (kWidth * kWidth * kWidth);
+    const Body b = bar(0.0, L, 0.0);
+    Model m = twoBodyModel(striker, b, Contact::Kind::AutomaticSurfaceToSurface, vdc, 1.0);
+    partVelocity(m, 1, {v0, 0.0, 0.0});
+    m.control.tssfac = tssfac;
+    Solver s(m);
+    const int nA = nodeCount(striker);
+    // The face nodes: the striker's at x = -gap, the bar's at x = 0, matched by position.
+    const auto x0 = s.initialPositions();
+    const auto mass = s.nodeMasses();
+    const double kPair = 0.1 * (kE / 3.0) * kH;
+    StrikerWithVdc r;
+    int pairs = 0;
+    for (int i = 0; i < nA; ++i) {
+        if (std::fabs(x0[3 * std::size_t(i)] + gap) > 1e-12) continue;
+        for (std::size_t j = std::size_t(nA); j < mass.size(); ++j)
+            if (std::fabs(x0[3 * j]) < 1e-12 && std::fabs(x0[3 * j + 1] - x0[3 * std::size_t(i) + 1]) < 1e-9 &&
+                std::fabs(x0[3 * j + 2] - x0[3 * std::size_t(i) + 2]) < 1e-9) {
+                const double m1 = mass[std::size_t(i)], m2 = mass[j];
+                r.ci += 2.0 * vdc / 100.0 * 2.0 * std::min(m1, m2) * std::sqrt(kPair * (m1 + m2) / (m1 * m2));
+                ++pairs;
+            }
+    }
+    EXPECT_EQ(pairs, 81);
+    r.Z = kRho * c0 * kWidth * kWidth;
+    r.ki = 2 * 81 * kPair;
+    const double Z = r.Z, ki = r.ki;
+    auto force = [&](double u, double V, double c) { return std::max(0.0, (ki * u + c * V) / (1.0 + c / Z)); };
+    struct State {
+        double u = 0.0, V = 0.0;
+    };
+    const double t0 = gap / v0, tEnd = 0.95 * 2 * L / c0, h = s.timeStep() / 400.0;
+    auto solve = [&](double c, double& dissipated) {
+        std::vector<double> out;
+        State y{0.0, v0};
+        auto rhs = [&](const State& z) {
+            const double F = force(z.u, z.V, c);
+            return State{z.V - F / Z, -F / M};
+        };
+        auto damperPower = [&](const State& z) {
+            const double F = force(z.u, z.V, c);
+            return (F - ki * z.u) * (z.V - F / Z);
+        };
+        dissipated = 0.0;
+        for (double t = 0.0; t < tEnd + h; t += h) {
+            out.push_back(y.V);
+            const State k1 = rhs(y), y2{y.u + 0.5 * h * k1.u, y.V + 0.5 * h * k1.V};
+            const State k2 = rhs(y2), y3{y.u + 0.5 * h * k2.u, y.V + 0.5 * h * k2.V};
+            const State k3 = rhs(y3), y4{y.u + h * k3.u, y.V + h * k3.V};
+            const State k4 = rhs(y4);
+            dissipated += h / 6.0 * (damperPower(y) + 2 * damperPower(y2) + 2 * damperPower(y3) + damperPower(y4));
+            y.u += h / 6.0 * (k1.u + 2 * k2.u + 2 * k3.u + k4.u);
+            y.V += h / 6.0 * (k1.V + 2 * k2.V + 2 * k3.V + k4.V);
+        }
+        return out;
+    };
+    double none = 0.0;
+    const std::vector<double> undamped = solve(0.0, none), damped = solve(r.ci, r.dashpotWork);
+    auto at = [&](const std::vector<double>& y, double t) {
+        const double k = t / h;
+        const auto i = std::min(std::size_t(k), y.size() - 2);
+        return y[i] + (k - double(i)) * (y[i + 1] - y[i]);
+    };
+    while (s.time() < t0 + tEnd) {
+        s.step();
+        const double t = s.time() - t0;
+        if (t < 0.0) continue;
+        const double V = meanVelocityX(s, 0, nA);
+        r.worst = std::max(r.worst, std::fabs(V - at(damped, t)) / v0);
+        r.apart = std::max(r.apart, std::fabs(at(damped, t) - at(undamped, t)) / v0);
+    }
+    r.feDamping = s.energies().damping;
+    return r;
+}
+
+TEST(Impact, RigidMassOnALongBarWithVdcFollowsTheSpringDashpotSolution) {
+    // VDC 60 (the paper's end stops). VDC must act at its nominal value: V follows the
+    // spring-dashpot solution much closer than the undamped one, and the energy the dampers
+    // dissipate converges to the dashpot's as the step shrinks (at TSSFAC 0.9 a pair's c dt / m*
+    // is about 0.3, where one step's discrete damper dissipates less than the continuous one).
+    const StrikerWithVdc r = strikerWithVdc(60.0, 0.9), fine = strikerWithVdc(60.0, 0.3);
+    for (const auto* x : {&r, &fine})
+        std::printf("VDC 60, TSSFAC %.1f: c_i = %.4g N s/m (c_i / Z = %.3f); V against the "
+                    "spring-dashpot solution: largest error %.3g of v0 (the undamped solution is "
+                    "up to %.3g away); damper energy FE %.4g J, dashpot %.4g J (ratio %.3f)\n",
+                    x == &r ? 0.9 : 0.3, x->ci, x->ci / x->Z, x->worst, x->apart, x->feDamping,
+                    x->dashpotWork, x->feDamping / x->dashpotWork);
+    EXPECT_GT(r.apart, 0.008);
+    EXPECT_LT(r.worst, 0.4 * r.apart);
+    EXPECT_LT(fine.worst, 0.2 * fine.apart);
+    EXPECT_REL_NEAR(fine.feDamping, fine.dashpotWork, 0.05);
+    EXPECT_LT(std::fabs(fine.feDamping - fine.dashpotWork), 0.5 * std::fabs(r.feDamping - r.dashpotWork));
 }
 
 TEST(Impact, TiedNonMatchingBlocksCarryAWaveAsOneBar) {

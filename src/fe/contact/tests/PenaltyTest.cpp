@@ -98,14 +98,18 @@ TEST(Penalty, DampingCoefficientFormula) {
     EXPECT_REL_NEAR(dampingCoefficient(20.0, 1e6, 2.0, 3.0), 730.296743, 1e-8);
     EXPECT_REL_NEAR(dampingCoefficient(20.0, 1e6, 3.0, 2.0), 730.296743, 1e-8);
     EXPECT_EQ(dampingCoefficient(0.0, 1e6, 2.0, 3.0), 0.0);
-    // The stable form: 730.2967 / (1 + 730.2967 * 1e-3 / (0.2 * 1.2)) = 180.64 (m* = 6 / 5 kg).
-    EXPECT_REL_NEAR(stableDamping(730.296743, 2.0, 3.0, 1e-3), 180.6367, 1e-6);
-    EXPECT_EQ(stableDamping(730.0, 2.0, 3.0, 0.0), 730.0);
-    // Spring 100 N, damper -c vn; the sum never pulls.
-    const auto f = normalForce(1e5, 1e-3, 50.0, -2.0);
+    // The damper at t^n: -c (v0 + v*) / 2 / (1 + c dt / m*), m* = 6 / 5 kg, here v0 = v* = -0.5:
+    // 730.2967 * 0.5 / (1 + 730.2967e-3 / 1.2) = 227.0004; with dt = 0 exactly -c v.
+    EXPECT_REL_NEAR(dampingForce(730.296743, -0.5, -0.5, 2.0, 3.0, 1e-3), 227.000355, 1e-8);
+    EXPECT_DOUBLE_EQ(dampingForce(730.0, -0.5, -0.5, 2.0, 3.0, 0.0), 365.0);
+    EXPECT_EQ(dampingForce(0.0, -0.5, -0.5, 2.0, 3.0, 1e-3), 0.0);
+    // Where c dt / m* > 1 the damper only stops the relative motion: m* v* / (2 dt) = 150 N.
+    EXPECT_DOUBLE_EQ(dampingForce(730.296743, -0.5, -0.5, 2.0, 3.0, 2e-3), 150.0);
+    // Spring 100 N, damper 100 N; the sum never pulls.
+    const auto f = normalForce(1e5, 1e-3, 100.0);
     EXPECT_DOUBLE_EQ(f.penalty, 100.0);
     EXPECT_DOUBLE_EQ(f.damping, 100.0);
-    const auto g = normalForce(1e5, 1e-3, 50.0, 5.0);
+    const auto g = normalForce(1e5, 1e-3, -250.0);
     EXPECT_DOUBLE_EQ(g.penalty + g.damping, 0.0);
 }
 
@@ -114,16 +118,18 @@ TEST(Penalty, ViscousDampingOnApproachingNode) {
     // vn = -0.5 m/s. Node masses: A's bottom nodes rho V_A / 8 = 8000 * 0.125 / 8 = 125 kg; the
     // segment point: sum_j N_j m_j with B's corner masses 8000 / 8 = 1000 kg (weights sum to 1).
     // omega = sqrt(k (125 + 1000) / (125 * 1000)), c = 0.4 * 2 * 125 * omega.
-    const double vdc = 40.0, k = 1e8, d = 1e-4, vn = -0.5;
+    const double vdc = 40.0, k = 1e8, d = 1e-4, vn = -0.5, dt = 1e-6;
     Pair p(4e9, 1e9, 0.0, 0.0, 0.0, vdc);
     ContactSet set(p.m.model, p.m.view(), 0.1);
     std::vector<double> f(p.m.x.size(), 0.0);
-    set.addForces(p.moved(-d), p.velocity(vn), f, 1e-6);
-    // Made stable for the step dt = 1e-6 s: c / (1 + c dt / (0.2 m*)), m* = 125 * 1000 / 1125 kg.
+    set.addForces(p.moved(-d), p.velocity(vn), f, dt);
+    // At t^n over the step dt = 1e-6 s (no other forces: the predicted velocity is vn plus the
+    // spring's dt k d / m*): F = -c (vn + v*) / 2 / (1 + c dt / m*), m* = 125 * 1000 / 1125 kg.
     const double omega = std::sqrt(k * 1125.0 / 125000.0);
-    const double c0 = 0.4 * 2.0 * 125.0 * omega, mStar = 125.0 * 1000.0 / 1125.0;
-    const double c = c0 / (1.0 + c0 * 1e-6 / (0.2 * mStar));
-    for (int i = 0; i < 4; ++i) EXPECT_REL_NEAR(f[3 * (p.firstA + i) + 2], k * d - c * vn, 1e-9);
+    const double c = 0.4 * 2.0 * 125.0 * omega, mStar = 125.0 * 1000.0 / 1125.0;
+    const double vStar = vn + dt * k * d / mStar;
+    const double damper = -0.5 * c * (vn + vStar) / (1.0 + c * dt / mStar);
+    for (int i = 0; i < 4; ++i) EXPECT_REL_NEAR(f[3 * (p.firstA + i) + 2], k * d + damper, 1e-9);
 }
 
 TEST(Penalty, ThreadsDoNotChangeTheResult) {
