@@ -20,7 +20,6 @@ void Solver::Impl::throwInstability(const std::string& what) const {
 double Solver::Impl::elementForces(double dt) {
     KernelState st{x.data(), v.data(), f.data(), dt};
     const int parts = int(groups.front().partitionBegin.size()) - 1;
-    const int shared = int(sharedNodes.size());
     double* fs = f.data();
     // Partitioned assembly: partition p's blocks on thread p, adding to their own nodes and to
     // their slots of the shared ones; then each shared node's slots summed in partition order
@@ -31,17 +30,18 @@ double Solver::Impl::elementForces(double dt) {
         for (int p = 0; p < parts; ++p)
             for (auto& g : groups)
                 computeBlocks(g, g.partitionBegin[std::size_t(p)], g.partitionBegin[std::size_t(p) + 1], st);
-#pragma omp for schedule(static)
-        for (int k = 0; k < shared; ++k) {
-            double* fn = fs + 3 * std::size_t(sharedNodes[std::size_t(k)]);
-            for (int slot = sharedSlotBegin[std::size_t(k)]; slot < sharedSlotBegin[std::size_t(k) + 1]; ++slot) {
-                double* fp = fs + 3 * (std::size_t(nodeCount) + std::size_t(slot));
-                for (int c = 0; c < 3; ++c) {
-                    fn[c] += fp[c];
-                    fp[c] = 0.0;
+#pragma omp for schedule(static, 1)
+        for (int p = 0; p < parts; ++p)
+            for (int k = sharedBegin[std::size_t(p)]; k < sharedBegin[std::size_t(p) + 1]; ++k) {
+                double* fn = fs + 3 * std::size_t(sharedNodes[std::size_t(k)]);
+                for (int j = sharedSlotBegin[std::size_t(k)]; j < sharedSlotBegin[std::size_t(k) + 1]; ++j) {
+                    double* fp = fs + 3 * (std::size_t(nodeCount) + std::size_t(sharedSlots[std::size_t(j)]));
+                    for (int c = 0; c < 3; ++c) {
+                        fn[c] += fp[c];
+                        fp[c] = 0.0;
+                    }
                 }
             }
-        }
     }
     // Serial reductions in block order: independent of the thread count.
     double dtMin = 1e300;

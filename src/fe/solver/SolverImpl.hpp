@@ -65,10 +65,11 @@ struct Solver::Impl {
     std::vector<ElementGroup> groups;
     std::vector<int> elementGroup, elementSlot; // group index (-1: rigid) and block * kLanes + lane
     std::vector<double> elementVolumes, elementBulk;
-    // Partitioned assembly (one partition per thread): the nodes shared by partitions, each with
-    // its slots [sharedSlotBegin[k], sharedSlotBegin[k+1]) in partition order. A slot's force is
-    // f[3 (nodeCount + slot) + c]: f holds nodeCount + slots triples.
-    std::vector<int> sharedNodes, sharedSlotBegin;
+    // Partitioned assembly (one partition per thread): the nodes shared by partitions (owner
+    // partition p's: [sharedBegin[p], sharedBegin[p+1])), shared node k with its slots
+    // sharedSlots[sharedSlotBegin[k] .. sharedSlotBegin[k+1]) in partition order. A slot's force is
+    // f[3 (nodeCount + slot) + c]: f holds nodeCount + slot triples.
+    std::vector<int> sharedNodes, sharedBegin, sharedSlots, sharedSlotBegin;
 
     // Boundary conditions, loads, coupling, rigid bodies
     std::vector<NodeMotion> motions;

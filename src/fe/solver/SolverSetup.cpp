@@ -348,7 +348,9 @@ void Solver::Impl::buildPartitions() {
     }
     f.assign(3 * std::size_t(nodeCount), 0.0);
     sharedNodes.clear();
+    sharedSlots.clear();
     sharedSlotBegin.assign(1, 0);
+    sharedBegin.assign(std::size_t(parts) + 1, 0);
     freeBegin = {0, int(freeNodes.size())};
     if (parts == 1) return;
     std::vector<std::uint64_t> touched(std::size_t(nodeCount), 0);
@@ -361,22 +363,48 @@ void Solver::Impl::buildPartitions() {
         }
     };
     forEntries([&](ElementGroup& g, int p, std::size_t i) { touched[std::size_t(g.nodes[i])] |= std::uint64_t(1) << p; });
-    std::vector<int> firstSlot(std::size_t(nodeCount), -1);
-    for (int n = 0; n < nodeCount; ++n) {
-        const int count = __builtin_popcountll(touched[std::size_t(n)]);
-        if (count < 2) continue;
-        firstSlot[std::size_t(n)] = sharedSlotBegin.back();
-        sharedNodes.push_back(n);
-        sharedSlotBegin.push_back(sharedSlotBegin.back() + count);
+    // Shared nodes, grouped by their owner (the first partition that touches them: the thread
+    // that sums their slots and updates them); each partition's slots contiguous and starting on
+    // a fresh cache line, so that two threads never write the same line.
+    const auto owner = [&](std::size_t n) { return touched[n] ? __builtin_ctzll(touched[n]) : 0; };
+    std::vector<std::vector<int>> sharedOf(static_cast<std::size_t>(parts));
+    for (int n = 0; n < nodeCount; ++n)
+        if (__builtin_popcountll(touched[std::size_t(n)]) >= 2) sharedOf[std::size_t(owner(std::size_t(n)))].push_back(n);
+    sharedBegin.assign(1, 0);
+    for (const auto& list : sharedOf) {
+        sharedNodes.insert(sharedNodes.end(), list.begin(), list.end());
+        sharedBegin.push_back(int(sharedNodes.size()));
+    }
+    std::vector<int> slotCount(std::size_t(parts), 0), sharedIndex(std::size_t(nodeCount), -1);
+    for (std::size_t k = 0; k < sharedNodes.size(); ++k) {
+        sharedIndex[std::size_t(sharedNodes[k])] = int(k);
+        for (int p = 0; p < parts; ++p)
+            if (touched[std::size_t(sharedNodes[k])] >> p & 1u) ++slotCount[std::size_t(p)];
+    }
+    std::vector<int> next(std::size_t(parts), 0);
+    int slots = 0;
+    for (int p = 0; p < parts; ++p) {
+        next[std::size_t(p)] = slots;
+        slots += (slotCount[std::size_t(p)] + 7) / 8 * 8; // 8 triples: whole 64-byte lines
+    }
+    // Slot of shared node k in partition p: assigned in node order within each partition.
+    sharedSlots.clear();
+    sharedSlotBegin.assign(1, 0);
+    std::vector<int> slotOf(sharedNodes.size() * std::size_t(parts), -1);
+    for (int p = 0; p < parts; ++p)
+        for (std::size_t k = 0; k < sharedNodes.size(); ++k)
+            if (touched[std::size_t(sharedNodes[k])] >> p & 1u) slotOf[k * std::size_t(parts) + std::size_t(p)] = next[std::size_t(p)]++;
+    for (std::size_t k = 0; k < sharedNodes.size(); ++k) {
+        for (int p = 0; p < parts; ++p)
+            if (slotOf[k * std::size_t(parts) + std::size_t(p)] >= 0) sharedSlots.push_back(slotOf[k * std::size_t(parts) + std::size_t(p)]);
+        sharedSlotBegin.push_back(int(sharedSlots.size()));
     }
     forEntries([&](ElementGroup& g, int p, std::size_t i) {
         if (g.scatterNodes.size() != g.nodes.size()) g.scatterNodes = g.nodes;
-        const auto n = std::size_t(g.nodes[i]);
-        if (firstSlot[n] < 0) return;
-        const std::uint64_t below = touched[n] & ((std::uint64_t(1) << p) - 1);
-        g.scatterNodes[i] = nodeCount + firstSlot[n] + __builtin_popcountll(below);
+        const int k = sharedIndex[std::size_t(g.nodes[i])];
+        if (k >= 0) g.scatterNodes[i] = nodeCount + slotOf[std::size_t(k) * std::size_t(parts) + std::size_t(p)];
     });
-    f.assign(3 * (std::size_t(nodeCount) + std::size_t(sharedSlotBegin.back())), 0.0);
+    f.assign(3 * (std::size_t(nodeCount) + std::size_t(slots)), 0.0);
     // The nodal loops: a node belongs to the first partition that touches it (a node of no
     // element to the first), so that each thread updates the nodes its elements wrote.
     std::vector<std::vector<int>> owned(static_cast<std::size_t>(parts));
