@@ -23,7 +23,8 @@ std::uint64_t spread(std::uint64_t v) {
 } // namespace
 
 void buildBlocks(ElementGroup& g, const std::vector<int>& input,
-                 const std::vector<std::array<int, 8>>& elementNodes, const std::vector<double>& x0) {
+                 const std::vector<std::array<int, 8>>& elementNodes, const std::vector<double>& x0,
+                 int parts) {
     const int npe = g.nodesPerElement;
     // Morton order of the element centres.
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
@@ -46,7 +47,31 @@ void buildBlocks(ElementGroup& g, const std::vector<int>& input,
             code |= spread(std::uint64_t((centre[e][std::size_t(c)] - lo[c]) / span * 2097151.0)) << c;
         keyed[e] = {code, input[e]};
     }
-    std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    // Partitions: contiguous runs of elements by their lowest node index, so that each
+    // partition's nodes are (nearly) a contiguous range of the node arrays and two threads share
+    // only the nodes at the cuts. (Cut in Morton order instead, a structured mesh's node rows all
+    // crossed the cut, and two threads ran slower than one on this VM: docs/performance.md.) Runs
+    // hold whole blocks; within each, Morton order keeps the blocks spatially compact.
+    parts = std::max(1, parts);
+    std::vector<std::size_t> cut(std::size_t(parts) + 1, keyed.size());
+    cut[0] = 0;
+    if (parts > 1) {
+        std::vector<std::pair<int, std::size_t>> low(keyed.size());
+        for (std::size_t e = 0; e < keyed.size(); ++e) {
+            const auto& nodes = elementNodes[std::size_t(keyed[e].second)];
+            low[e] = {*std::min_element(nodes.begin(), nodes.begin() + npe), e};
+        }
+        std::stable_sort(low.begin(), low.end());
+        std::vector<std::pair<std::uint64_t, int>> byNode(keyed.size());
+        for (std::size_t e = 0; e < keyed.size(); ++e) byNode[e] = keyed[low[e].second];
+        keyed = std::move(byNode);
+        const std::size_t blocksTotal = (keyed.size() + kLanes - 1) / kLanes;
+        for (int p = 1; p < parts; ++p)
+            cut[std::size_t(p)] = std::min(keyed.size(), blocksTotal * std::size_t(p) / std::size_t(parts) * kLanes);
+    }
+    for (int p = 0; p < parts; ++p)
+        std::stable_sort(keyed.begin() + std::ptrdiff_t(cut[std::size_t(p)]), keyed.begin() + std::ptrdiff_t(cut[std::size_t(p) + 1]),
+                         [](const auto& a, const auto& b) { return a.first < b.first; });
 
     // Blocks of consecutive elements, chunks of consecutive blocks.
     g.nodes.clear();
@@ -63,7 +88,9 @@ void buildBlocks(ElementGroup& g, const std::vector<int>& input,
                 g.nodes[(b * std::size_t(npe) + std::size_t(i)) * kLanes + std::size_t(l)] = elementNodes[std::size_t(e)][std::size_t(i)];
         }
     g.blockCount = int(blocks);
-    g.partitionBegin = {0, g.blockCount};
+    g.partitionBegin.resize(std::size_t(parts) + 1);
+    for (int p = 0; p <= parts; ++p)
+        g.partitionBegin[std::size_t(p)] = int((cut[std::size_t(p)] + kLanes - 1) / kLanes);
     g.scatterNodes.clear();
 
     const std::size_t nb = blocks;

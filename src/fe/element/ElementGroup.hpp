@@ -71,10 +71,13 @@ struct ElementGroup {
 };
 
 // Fills the blocks of a group with its elements (model indices; their node indices in
-// `elementNodes`, initial positions x0), in Morton order, and allocates the state arrays (zero
-// stress). Dead lanes of a block repeat its first element. One partition (all blocks).
+// `elementNodes`, initial positions x0) and allocates the state arrays (zero stress). With
+// `parts` partitions the elements are cut into that many runs of whole blocks by their lowest
+// node index (partitionBegin), each run in Morton order. Dead lanes (only in the last block)
+// repeat their block's first element.
 void buildBlocks(ElementGroup& group, const std::vector<int>& elements,
-                 const std::vector<std::array<int, 8>>& elementNodes, const std::vector<double>& x0);
+                 const std::vector<std::array<int, 8>>& elementNodes, const std::vector<double>& x0,
+                 int parts = 1);
 
 // What a kernel reads and writes: positions x^n, velocities v^{n-1/2}, the force array it adds
 // to, and the step dt^{n-1/2} over which it advances the stress.

@@ -27,9 +27,31 @@ double Solver::Impl::elementForces(double dt) {
 #pragma omp parallel num_threads(parts)
     {
 #pragma omp for schedule(static, 1)
-        for (int p = 0; p < parts; ++p)
-            for (auto& g : groups)
-                computeBlocks(g, g.partitionBegin[std::size_t(p)], g.partitionBegin[std::size_t(p) + 1], st);
+        for (int p = 0; p < parts; ++p) {
+            // The partition's blocks, then their reduction on the same thread (the block results
+            // are still in its cache): smallest step, its element, energy increments, and the
+            // first block with a non-positive volume.
+            PartitionResult r;
+            for (int gi = 0; gi < int(groups.size()); ++gi) {
+                ElementGroup& g = groups[std::size_t(gi)];
+                const int begin = g.partitionBegin[std::size_t(p)], end = g.partitionBegin[std::size_t(p) + 1];
+                computeBlocks(g, begin, end, st);
+                for (int b = begin; b < end; ++b) {
+                    const double d = g.blockTimeStep[std::size_t(b)];
+                    if (!(d > 0.0)) {
+                        if (r.badElement < 0) {
+                            r.badElement = g.blockCritical[std::size_t(b)];
+                            r.badPart = g.partIndex;
+                        }
+                    } else if (d < r.dtMin) {
+                        r.dtMin = d;
+                        r.critical = g.blockCritical[std::size_t(b)];
+                    }
+                    for (int c = 0; c < 3; ++c) r.energy[c] += g.blockEnergy[3 * std::size_t(b) + std::size_t(c)];
+                }
+            }
+            partitionResults[std::size_t(p)] = r;
+        }
 #pragma omp for schedule(static, 1)
         for (int p = 0; p < parts; ++p)
             for (int k = sharedBegin[std::size_t(p)]; k < sharedBegin[std::size_t(p) + 1]; ++k) {
@@ -43,23 +65,22 @@ double Solver::Impl::elementForces(double dt) {
                 }
             }
     }
-    // Serial reductions in block order: independent of the thread count.
+    // The partitions' results in partition order (for one thread: block order).
     double dtMin = 1e300;
     critical = -1;
-    for (const auto& g : groups)
-        for (int b = 0; b < g.blockCount; ++b) {
-            const double d = g.blockTimeStep[std::size_t(b)];
-            if (!(d > 0.0))
-                throwInstability(fmt::format("element {} (part {}) has a negative or zero volume",
-                                             elementIds[std::size_t(g.blockCritical[std::size_t(b)])], g.partIndex));
-            if (d < dtMin) {
-                dtMin = d;
-                critical = g.blockCritical[std::size_t(b)];
-            }
-            energy.internal += g.blockEnergy[3 * std::size_t(b)];
-            energy.hourglass += g.blockEnergy[3 * std::size_t(b) + 1];
-            energy.damping += g.blockEnergy[3 * std::size_t(b) + 2];
+    for (int p = 0; p < parts; ++p) {
+        const PartitionResult& r = partitionResults[std::size_t(p)];
+        if (r.badElement >= 0)
+            throwInstability(fmt::format("element {} (part {}) has a negative or zero volume",
+                                         elementIds[std::size_t(r.badElement)], r.badPart));
+        if (r.dtMin < dtMin) {
+            dtMin = r.dtMin;
+            critical = r.critical;
         }
+        energy.internal += r.energy[0];
+        energy.hourglass += r.energy[1];
+        energy.damping += r.energy[2];
+    }
     if (!std::isfinite(energy.internal + energy.hourglass + energy.damping))
         for (const auto& g : groups)
             for (int b = 0; b < g.blockCount; ++b) {

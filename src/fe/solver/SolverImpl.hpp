@@ -42,6 +42,15 @@ struct CouplingSurface {
     double pressure = 0.0;
 };
 
+// What one partition's thread found in its blocks during a force evaluation (one cache line each,
+// so that the threads never write the same line).
+struct alignas(64) PartitionResult {
+    double dtMin = 1e300;
+    int critical = -1;                  // element index of the smallest step
+    int badElement = -1, badPart = 0;   // the first element with a non-positive volume
+    double energy[3] = {0.0, 0.0, 0.0}; // internal, hourglass, damping increments
+};
+
 struct Solver::Impl {
     Model model; // a copy: curves and sets are referred to during the run
     SolverOptions options;
@@ -70,6 +79,7 @@ struct Solver::Impl {
     // sharedSlots[sharedSlotBegin[k] .. sharedSlotBegin[k+1]) in partition order. A slot's force is
     // f[3 (nodeCount + slot) + c]: f holds nodeCount + slot triples.
     std::vector<int> sharedNodes, sharedBegin, sharedSlots, sharedSlotBegin;
+    std::vector<PartitionResult> partitionResults; // one per partition
 
     // Boundary conditions, loads, coupling, rigid bodies
     std::vector<NodeMotion> motions;

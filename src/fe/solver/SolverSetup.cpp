@@ -303,7 +303,7 @@ void Solver::Impl::buildParts() {
             g.stepWaveSpeed = ec.waveSpeed * std::sqrt(1.0 + alphaSum);
             g.nodesPerElement = kind == ElementKind::Tet4 ? 4 : 8;
             g.stressPerLane = kind == ElementKind::Hex8SelectiveReduced ? 49 : 6;
-            buildBlocks(g, list, elementNodes, x0);
+            buildBlocks(g, list, elementNodes, x0, std::clamp(options.threads, 1, 64));
             const int gi = int(groups.size());
             for (int b = 0; b < g.blockCount; ++b)
                 for (int l = 0; l < kLanes; ++l) {
@@ -335,17 +335,14 @@ void Solver::Impl::buildParts() {
         if (nodeBody[std::size_t(i)] < 0) freeNodes.push_back(i);
 }
 
-// Cuts every group's blocks into one contiguous run per thread (the Morton order keeps each run
-// compact) and gives each node that two partitions share a slot per partition, so that threads
+// Every group's blocks come cut into one contiguous run per thread (buildBlocks: by node index,
+// Morton order within) and each node that two partitions share gets a slot per partition, so that threads
 // never add to the same force triple; elementForces sums the slots in partition order. The
 // result depends on the thread count only through that order of the sums at shared nodes.
 void Solver::Impl::buildPartitions() {
     const int parts = std::clamp(options.threads, 1, 64);
-    for (auto& g : groups) {
-        g.partitionBegin.resize(std::size_t(parts) + 1);
-        for (int p = 0; p <= parts; ++p)
-            g.partitionBegin[std::size_t(p)] = int(std::int64_t(g.blockCount) * p / parts);
-    }
+    partitionResults.assign(std::size_t(parts), PartitionResult{});
+    // (Each group's partitionBegin comes from buildBlocks.)
     f.assign(3 * std::size_t(nodeCount), 0.0);
     sharedNodes.clear();
     sharedSlots.clear();
@@ -366,10 +363,18 @@ void Solver::Impl::buildPartitions() {
     // Shared nodes, grouped by their owner (the first partition that touches them: the thread
     // that sums their slots and updates them); each partition's slots contiguous and starting on
     // a fresh cache line, so that two threads never write the same line.
+    // A node also counts as shared when a node within 3 indices (72 bytes of f) is touched by
+    // another partition: then no two threads add to triples in the same 64-byte cache line (on a
+    // structured mesh every row of nodes crosses the partition boundary; without this margin the
+    // lines there bounced between the cores at every element's scatter).
     const auto owner = [&](std::size_t n) { return touched[n] ? __builtin_ctzll(touched[n]) : 0; };
+    std::vector<std::uint64_t> near(std::size_t(nodeCount), 0);
+    for (int n = 0; n < nodeCount; ++n)
+        for (int m = std::max(0, n - 3); m <= std::min(nodeCount - 1, n + 3); ++m) near[std::size_t(n)] |= touched[std::size_t(m)];
     std::vector<std::vector<int>> sharedOf(static_cast<std::size_t>(parts));
     for (int n = 0; n < nodeCount; ++n)
-        if (__builtin_popcountll(touched[std::size_t(n)]) >= 2) sharedOf[std::size_t(owner(std::size_t(n)))].push_back(n);
+        if (touched[std::size_t(n)] && __builtin_popcountll(near[std::size_t(n)]) >= 2)
+            sharedOf[std::size_t(owner(std::size_t(n)))].push_back(n);
     sharedBegin.assign(1, 0);
     for (const auto& list : sharedOf) {
         sharedNodes.insert(sharedNodes.end(), list.begin(), list.end());
@@ -409,8 +414,8 @@ void Solver::Impl::buildPartitions() {
     // element to the first), so that each thread updates the nodes its elements wrote.
     std::vector<std::vector<int>> owned(static_cast<std::size_t>(parts));
     for (int n : freeNodes) {
-        const std::uint64_t t = touched[std::size_t(n)];
-        owned[t ? std::size_t(__builtin_ctzll(t)) : 0].push_back(n);
+        const std::uint64_t bits = touched[std::size_t(n)];
+        owned[bits ? std::size_t(__builtin_ctzll(bits)) : 0].push_back(n);
     }
     freeNodes.clear();
     freeBegin.assign(1, 0);
