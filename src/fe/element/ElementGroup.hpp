@@ -1,11 +1,12 @@
 #pragma once
 // A group of solid elements of one part: one formulation, one material, one hourglass control,
 // one damping. The element data live in blocks of kLanes elements ([block][component][lane]).
-// Elements are sorted along a space-filling (Morton) curve, so that consecutive blocks are
-// spatially compact and their nodes stay in cache. With T threads the blocks are cut into T
-// contiguous partitions, one per thread (solver/Solver.cpp, "partitioned assembly"): a node that
-// elements of two partitions share gets its forces from each partition in a slot of its own,
-// summed after the element loop in partition order.
+// With T threads the elements are cut into T partitions, contiguous runs of blocks, by their
+// lowest node index, so that each thread's nodes are (nearly) one range of the node arrays; within
+// a partition the elements follow a space-filling (Morton) curve, so that consecutive blocks are
+// spatially compact and their nodes stay in cache. A node that elements of two partitions share
+// gets its forces from each partition in a slot of its own, summed after the element loop in
+// partition order (docs/theory/fe.md, "Data layout and threads").
 
 #include "fe/element/Lanes.hpp"
 #include "fe/material/Elastic.hpp"
