@@ -53,7 +53,7 @@ void SlidingSide::search(const std::vector<double>& xL, double margin, int threa
 }
 
 void SlidingSide::compute(const std::vector<double>& xL, const std::vector<double>& vNow,
-                          const std::vector<double>& vL,
+                          const std::vector<double>& vPredicted,
                           const std::vector<double>& mL, double dt, int threads) {
     const auto nNode = static_cast<std::int64_t>(nodes.size());
     // Node normals: the area-weighted mean of the own segments' normals (fixed order).
@@ -127,25 +127,23 @@ void SlidingSide::compute(const std::vector<double>& xL, const std::vector<doubl
         }
         const auto N = clampedShapeFunctions(bestTri, bestProj.xi, bestProj.eta);
         const auto& sn = segments[best];
-        V3 vs{0, 0, 0};
         double ms = 0.0;
-        for (int j = 0; j < 4; ++j) {
-            vs = add(vs, scale(at(vL, sn[j]), N[j]));
-            ms += N[j] * mL[sn[j]];
-        }
-        const double vn = dot(sub(at(vL, node), vs), bestProj.normal);
+        for (int j = 0; j < 4; ++j) ms += N[j] * mL[sn[j]];
         const double k =
             stableStiffness(std::min(segmentStiffness[best], nodeStiffness[i]), mL[node], ms, dt);
-        // vL: the velocities predicted for the end of the step without the contact forces; the
-        // pair's spring adds dt k d / m* to the relative velocity before the damper acts.
         const double c = dampingCoefficient(vdc, k, mL[node], ms);
         double damper = 0.0;
         if (c > 0.0) {
-            V3 vs0{0, 0, 0};
-            for (int j = 0; j < 4; ++j) vs0 = add(vs0, scale(at(vNow, sn[j]), N[j]));
-            const double vn0 = dot(sub(at(vNow, node), vs0), bestProj.normal);
-            const double vStar = vn + dt * k * bestDepth * (mL[node] + ms) / (mL[node] * ms);
-            damper = dampingForce(c, vn0, vStar, mL[node], ms, dt);
+            // The normal relative velocity (node minus segment point) in a velocity field.
+            const auto normalVelocity = [&](const std::vector<double>& v) {
+                V3 vs{0, 0, 0};
+                for (int j = 0; j < 4; ++j) vs = add(vs, scale(at(v, sn[j]), N[j]));
+                return dot(sub(at(v, node), vs), bestProj.normal);
+            };
+            // At the end of the step without contact forces, plus the pair's spring, dt k d / m*.
+            const double vStar = normalVelocity(vPredicted) +
+                                 dt * k * bestDepth * (mL[node] + ms) / (mL[node] * ms);
+            damper = dampingForce(c, normalVelocity(vNow), vStar, mL[node], ms, dt);
         }
         const NormalForce f = normalForce(k, bestDepth, damper);
         _N[i] = N;

@@ -31,10 +31,11 @@ struct SlidingSide {
     // Contact state of every node: among the candidates that face the node's surface and whose
     // projection lies on the segment, the closest one (smallest |gap|); in contact if the node is
     // behind it, not deeper than its depth limit. Then shape functions, normal and force.
-    // vNow: the velocities v^{n-1/2}; vL: those predicted for the end of the step from all
-    // forces but contact (for the damper, PenaltyLaw.hpp); dt: the step they will be advanced by.
+    // vNow: the velocities v^{n-1/2}; vPredicted: those predicted for the end of the step from
+    // all forces but contact (for the damper, PenaltyLaw.hpp); dt: the step they will be
+    // advanced by.
     void compute(const std::vector<double>& xL, const std::vector<double>& vNow,
-                 const std::vector<double>& vL,
+                 const std::vector<double>& vPredicted,
                  const std::vector<double>& mL, double dt, int threads);
     // Adds the forces (penalty and damping separately) to fp, fd (3 per local node), in node order.
     void scatter(std::vector<double>& fp, std::vector<double>& fd) const;

@@ -16,10 +16,11 @@ KOPPLA_FE_INLINE void laneWeights(const ElementGroup& g, int b, Lanes& w) {
     for (int l = 0; l < kLanes; ++l) w[l] = g.live(b, l) ? 1.0 : 0.0;
 }
 
-// sum_l w_l x_l, lane after lane.
-KOPPLA_FE_INLINE double laneSum(const Lanes& w, const Lanes& x) {
+// sum_l w_l x_l y_l ..., lane after lane (the weights first: dead lanes add 0).
+template <class... Factors>
+KOPPLA_FE_INLINE double laneSum(const Lanes& w, const Factors&... x) {
     double sum = 0.0;
-    for (int l = 0; l < kLanes; ++l) sum += w[l] * x[l];
+    for (int l = 0; l < kLanes; ++l) sum += (w[l] * ... * x[l]);
     return sum;
 }
 

@@ -73,7 +73,7 @@ void buildBlocks(ElementGroup& g, const std::vector<int>& input,
         std::stable_sort(keyed.begin() + std::ptrdiff_t(cut[std::size_t(p)]), keyed.begin() + std::ptrdiff_t(cut[std::size_t(p) + 1]),
                          [](const auto& a, const auto& b) { return a.first < b.first; });
 
-    // Blocks of consecutive elements, chunks of consecutive blocks.
+    // Blocks of consecutive elements.
     g.nodes.clear();
     g.elements.clear();
     const std::size_t blocks = (keyed.size() + kLanes - 1) / kLanes;

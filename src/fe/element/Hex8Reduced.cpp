@@ -69,7 +69,7 @@ void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoe
 
     // Energies over the step: power per unit volume times the midpoint volume V^n det(I - dt/2 L).
     double energyInternal = 0.0, energyHourglass = 0.0, energyDamping = 0.0;
-    for (int l = 0; l < kLanes; ++l) energyInternal += weight[l] * work[l] * V[l] * detA[l];
+    energyInternal += laneSum(weight, work, V, detA);
 
     StressLanes total;
     for (int cpt = 0; cpt < 6; ++cpt) KOPPLA_FE_LANES total[cpt][l] = sigma[cpt][l];
@@ -78,7 +78,7 @@ void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoe
         const double invSpeed = 1.0 / m.waveSpeed;
         KOPPLA_FE_LANES lOverC[l] = len[l] * invSpeed;
         addDampingStress(g, b, dc, d, R, dt, lOverC, total, work);
-        for (int l = 0; l < kLanes; ++l) energyDamping += weight[l] * work[l] * V[l] * detA[l];
+        energyDamping += laneSum(weight, work, V, detA);
         // Stiffness-proportional damping lowers the stability limit to
         // (2 / omega_max) (sqrt(1 + zeta^2) - zeta) with zeta = COEF at omega_max.
         const double z = g.stiffnessDamping, factor = std::sqrt(1.0 + z * z) - z;

@@ -89,12 +89,12 @@ void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoe
         work[l] = 0.5 * dt * (old + nw) * trD * V[l] * detB[l]; // (sigma_m I) : D = sigma_m tr D
         for (int c = 0; c < 3; ++c) total[c][l] = nw;
     }
-    for (int l = 0; l < kLanes; ++l) eInternal += weight[l] * work[l];
+    eInternal += laneSum(weight, work);
     if (g.stiffnessDamping > 0.0 || dc.branches > 0) {
         StressLanes d;
         rateOfDeformation(Lbm, d);
         addDampingStress(g, b, dc, d, Rb, dt, lOverC, total, work);
-        for (int l = 0; l < kLanes; ++l) eDamping += weight[l] * work[l] * V[l] * detB[l];
+        eDamping += laneSum(weight, work, V, detB);
         const double z = g.stiffnessDamping, factor = std::sqrt(1.0 + z * z) - z;
         KOPPLA_FE_LANES dtElement[l] *= factor;
     }
@@ -161,7 +161,7 @@ void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoe
                        2.0 * ((o3 + n3) * d3 + (o4 + n4) * d4 + (o5 + n5) * d5)) *
                       detJ[l] * detB[l];
         }
-        for (int l = 0; l < kLanes; ++l) eInternal += weight[l] * work[l];
+        eInternal += laneSum(weight, work);
         // P = det J s J^{-T} = s adj(J)^T: P_ik = sum_j s_ij adj_kj; then the Walsh sums.
         for (int i = 0; i < 3; ++i) {
             const double* s0 = sp[row[i][0]];

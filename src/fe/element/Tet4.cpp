@@ -80,12 +80,12 @@ void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoe
     double (*sigma)[kLanes] = reinterpret_cast<double (*)[kLanes]>(&g.stress[std::size_t(b) * 6 * kLanes]);
     updateHooke(R, d, dt, m.lambda, 2.0 * m.mu, 1.0, dt, sigma, work);
     double eInternal = 0.0, eDamping = 0.0;
-    for (int l = 0; l < kLanes; ++l) eInternal += weight[l] * work[l] * V[l] * detA[l];
+    eInternal += laneSum(weight, work, V, detA);
     StressLanes total;
     for (int c = 0; c < 6; ++c) KOPPLA_FE_LANES total[c][l] = sigma[c][l];
     if (g.stiffnessDamping > 0.0 || dc.branches > 0) {
         addDampingStress(g, b, dc, d, R, dt, lOverC, total, work);
-        for (int l = 0; l < kLanes; ++l) eDamping += weight[l] * work[l] * V[l] * detA[l];
+        eDamping += laneSum(weight, work, V, detA);
         const double z = g.stiffnessDamping, factor = std::sqrt(1.0 + z * z) - z;
         KOPPLA_FE_LANES dtElement[l] *= factor;
     }

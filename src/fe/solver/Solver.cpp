@@ -19,7 +19,7 @@ void Solver::Impl::throwInstability(const std::string& what) const {
 
 double Solver::Impl::elementForces(double dt) {
     KernelState st{x.data(), v.data(), f.data(), dt};
-    const int parts = int(groups.front().partitionBegin.size()) - 1;
+    const int parts = partitionCount;
     double* fs = f.data();
     // Partitioned assembly: partition p's blocks on thread p, adding to their own nodes and to
     // their slots of the shared ones; then each shared node's slots summed in partition order
@@ -103,6 +103,7 @@ Solver::Solver(const Model& model, SolverOptions options) : _impl(std::make_uniq
     s.model = model;
     s.options = std::move(options);
     s.tssfac = model.control.tssfac > 0.0 ? model.control.tssfac : 0.9;
+    s.partitionCount = std::clamp(s.options.threads, 1, 64);
     KOPPLA_CHECK(s.tssfac <= 1.0, "*CONTROL_TIMESTEP: TSSFAC {} > 1 is unstable", s.tssfac);
     s.buildMesh();
     s.buildParts();
@@ -163,7 +164,7 @@ void Solver::step() {
     double* f = s.f.data();
     double* vOld = s.vOld.data();
     const int* freeBegin = s.freeBegin.data();
-    const int parts = int(s.freeBegin.size()) - 1;
+    const int parts = s.partitionCount;
     // Each partition's thread updates the nodes its elements wrote (still in its cache).
 #pragma omp parallel for num_threads(parts) schedule(static, 1)
     for (int p = 0; p < parts; ++p)

@@ -78,6 +78,7 @@ struct Solver::Impl {
     // partition p's: [sharedBegin[p], sharedBegin[p+1])), shared node k with its slots
     // sharedSlots[sharedSlotBegin[k] .. sharedSlotBegin[k+1]) in partition order. A slot's force is
     // f[3 (nodeCount + slot) + c]: f holds nodeCount + slot triples.
+    int partitionCount = 1; // = threads (1 to 64), fixed at construction
     std::vector<int> sharedNodes, sharedBegin, sharedSlots, sharedSlotBegin;
     std::vector<PartitionResult> partitionResults; // one per partition
 

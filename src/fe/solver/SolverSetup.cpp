@@ -303,7 +303,7 @@ void Solver::Impl::buildParts() {
             g.stepWaveSpeed = ec.waveSpeed * std::sqrt(1.0 + alphaSum);
             g.nodesPerElement = kind == ElementKind::Tet4 ? 4 : 8;
             g.stressPerLane = kind == ElementKind::Hex8SelectiveReduced ? 49 : 6;
-            buildBlocks(g, list, elementNodes, x0, std::clamp(options.threads, 1, 64));
+            buildBlocks(g, list, elementNodes, x0, partitionCount);
             const int gi = int(groups.size());
             for (int b = 0; b < g.blockCount; ++b)
                 for (int l = 0; l < kLanes; ++l) {
@@ -340,9 +340,8 @@ void Solver::Impl::buildParts() {
 // never add to the same force triple; elementForces sums the slots in partition order. The
 // result depends on the thread count only through that order of the sums at shared nodes.
 void Solver::Impl::buildPartitions() {
-    const int parts = std::clamp(options.threads, 1, 64);
+    const int parts = partitionCount;
     partitionResults.assign(std::size_t(parts), PartitionResult{});
-    // (Each group's partitionBegin comes from buildBlocks.)
     f.assign(3 * std::size_t(nodeCount), 0.0);
     sharedNodes.clear();
     sharedSlots.clear();
@@ -360,26 +359,32 @@ void Solver::Impl::buildPartitions() {
         }
     };
     forEntries([&](ElementGroup& g, int p, std::size_t i) { touched[std::size_t(g.nodes[i])] |= std::uint64_t(1) << p; });
-    // Shared nodes, grouped by their owner (the first partition that touches them: the thread
-    // that sums their slots and updates them); each partition's slots contiguous and starting on
-    // a fresh cache line, so that two threads never write the same line.
-    // A node also counts as shared when a node within 3 indices (72 bytes of f) is touched by
-    // another partition: then no two threads add to triples in the same 64-byte cache line (on a
-    // structured mesh every row of nodes crosses the partition boundary; without this margin the
-    // lines there bounced between the cores at every element's scatter).
-    const auto owner = [&](std::size_t n) { return touched[n] ? __builtin_ctzll(touched[n]) : 0; };
-    std::vector<std::uint64_t> near(std::size_t(nodeCount), 0);
-    for (int n = 0; n < nodeCount; ++n)
-        for (int m = std::max(0, n - 3); m <= std::min(nodeCount - 1, n + 3); ++m) near[std::size_t(n)] |= touched[std::size_t(m)];
-    std::vector<std::vector<int>> sharedOf(static_cast<std::size_t>(parts));
-    for (int n = 0; n < nodeCount; ++n)
-        if (touched[std::size_t(n)] && __builtin_popcountll(near[std::size_t(n)]) >= 2)
-            sharedOf[std::size_t(owner(std::size_t(n)))].push_back(n);
-    sharedBegin.assign(1, 0);
-    for (const auto& list : sharedOf) {
-        sharedNodes.insert(sharedNodes.end(), list.begin(), list.end());
-        sharedBegin.push_back(int(sharedNodes.size()));
+    // A node's owner: the first partition that touches it (a node of no element: the first). It
+    // sums the node's slots and updates the node, so each thread updates the nodes its elements
+    // wrote. `list` is regrouped by owner, in order within each; begin[p] where owner p's start.
+    const auto owner = [&](int n) { return touched[std::size_t(n)] ? __builtin_ctzll(touched[std::size_t(n)]) : 0; };
+    auto groupByOwner = [&](std::vector<int>& list, std::vector<int>& begin) {
+        std::vector<std::vector<int>> of(static_cast<std::size_t>(parts));
+        for (int n : list) of[std::size_t(owner(n))].push_back(n);
+        list.clear();
+        begin.assign(1, 0);
+        for (const auto& part : of) {
+            list.insert(list.end(), part.begin(), part.end());
+            begin.push_back(int(list.size()));
+        }
+    };
+    // Shared nodes: touched by two or more partitions, or within 3 indices (72 bytes of f) of a
+    // node another partition touches, so that no two threads add to triples in the same 64-byte
+    // cache line (on a structured mesh every row of nodes crosses the partition boundary; without
+    // this margin the lines there bounced between the cores at every element's scatter).
+    for (int n = 0; n < nodeCount; ++n) {
+        std::uint64_t near = 0;
+        for (int m = std::max(0, n - 3); m <= std::min(nodeCount - 1, n + 3); ++m) near |= touched[std::size_t(m)];
+        if (touched[std::size_t(n)] && __builtin_popcountll(near) >= 2) sharedNodes.push_back(n);
     }
+    groupByOwner(sharedNodes, sharedBegin);
+    // Slots: each partition's contiguous, starting on a fresh cache line (so that two threads
+    // never write the same line), in node order within the partition.
     std::vector<int> slotCount(std::size_t(parts), 0), sharedIndex(std::size_t(nodeCount), -1);
     for (std::size_t k = 0; k < sharedNodes.size(); ++k) {
         sharedIndex[std::size_t(sharedNodes[k])] = int(k);
@@ -392,10 +397,7 @@ void Solver::Impl::buildPartitions() {
         next[std::size_t(p)] = slots;
         slots += (slotCount[std::size_t(p)] + 7) / 8 * 8; // 8 triples: whole 64-byte lines
     }
-    // Slot of shared node k in partition p: assigned in node order within each partition.
-    sharedSlots.clear();
-    sharedSlotBegin.assign(1, 0);
-    std::vector<int> slotOf(sharedNodes.size() * std::size_t(parts), -1);
+    std::vector<int> slotOf(sharedNodes.size() * std::size_t(parts), -1); // [shared node][partition]
     for (int p = 0; p < parts; ++p)
         for (std::size_t k = 0; k < sharedNodes.size(); ++k)
             if (touched[std::size_t(sharedNodes[k])] >> p & 1u) slotOf[k * std::size_t(parts) + std::size_t(p)] = next[std::size_t(p)]++;
@@ -404,25 +406,13 @@ void Solver::Impl::buildPartitions() {
             if (slotOf[k * std::size_t(parts) + std::size_t(p)] >= 0) sharedSlots.push_back(slotOf[k * std::size_t(parts) + std::size_t(p)]);
         sharedSlotBegin.push_back(int(sharedSlots.size()));
     }
+    for (auto& g : groups) g.scatterNodes = g.nodes;
     forEntries([&](ElementGroup& g, int p, std::size_t i) {
-        if (g.scatterNodes.size() != g.nodes.size()) g.scatterNodes = g.nodes;
         const int k = sharedIndex[std::size_t(g.nodes[i])];
         if (k >= 0) g.scatterNodes[i] = nodeCount + slotOf[std::size_t(k) * std::size_t(parts) + std::size_t(p)];
     });
     f.assign(3 * (std::size_t(nodeCount) + std::size_t(slots)), 0.0);
-    // The nodal loops: a node belongs to the first partition that touches it (a node of no
-    // element to the first), so that each thread updates the nodes its elements wrote.
-    std::vector<std::vector<int>> owned(static_cast<std::size_t>(parts));
-    for (int n : freeNodes) {
-        const std::uint64_t bits = touched[std::size_t(n)];
-        owned[bits ? std::size_t(__builtin_ctzll(bits)) : 0].push_back(n);
-    }
-    freeNodes.clear();
-    freeBegin.assign(1, 0);
-    for (const auto& list : owned) {
-        freeNodes.insert(freeNodes.end(), list.begin(), list.end());
-        freeBegin.push_back(int(freeNodes.size()));
-    }
+    groupByOwner(freeNodes, freeBegin);
 }
 
 void Solver::Impl::buildConstraints() {
