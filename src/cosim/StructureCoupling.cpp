@@ -36,6 +36,7 @@ StructureCoupling::StructureCoupling(const fe::Model& model, const CosimConfig& 
                 spec.nodeSet = p.nodeSet;
                 spec.axis = p.axis;
                 spec.symmetry = p.symmetry;
+                spec.damping = p.friction;
                 _ports.push_back(_solver->addMotionPort(spec));
             }
         } catch (const Error& e) {

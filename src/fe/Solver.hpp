@@ -99,6 +99,10 @@ struct MotionPortSpec {
     int nodeSet = 0; // ... or a node set (mass-weighted over its nodes)
     Vec3 axis{1.0, 0.0, 0.0};
     double symmetry = 1.0;
+    // Viscous friction of the part along the axis (its guide or bore), N s/m for the whole
+    // structure: the part feels -(c + Zc v + B v), the system side's node f = c + Zc v. Solved in
+    // the step with the port's dashpot (Exact), or from v^{n-1/2} (Lagged).
+    double damping = 0.0;
 };
 
 // c and Zc over one system step: linear in time between (t0, c0, Zc0) and (t1, c1, Zc1), held

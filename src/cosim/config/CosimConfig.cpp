@@ -30,7 +30,7 @@ constexpr Field kRegion[] = {
     {"AX", 10, R}, {"AY", 10, R}, {"AZ", 10, R}, {"MIN", 10, R}, {"MAX", 10, R}};
 constexpr Field kMechanical[] = {{"NAME", 20, T}, {"PID", 10, I}, {"NSID", 10, I},
                                  {"SYM", 10, R},  {"X0", 10, R},  {"F0", 10, R}};
-constexpr Field kAxis[] = {{"AX", 10, R}, {"AY", 10, R}, {"AZ", 10, R}};
+constexpr Field kAxis[] = {{"AX", 10, R}, {"AY", 10, R}, {"AZ", 10, R}, {"B", 10, R}};
 constexpr Field kControl[] = {
     {"DT", 10, R}, {"START", 10, R}, {"STOP", 10, R}, {"SCHEME", 10, T}, {"HISTDT", 10, R}};
 
@@ -179,6 +179,10 @@ class Reader {
             p.axis = {a.real(0), a.real(1), a.real(2)};
             if (p.axis == std::array<double, 3>{0.0, 0.0, 0.0})
                 a.fail(0, "the axis AX, AY, AZ is zero");
+            p.friction = a.real(3, 0.0);
+            if (!(p.friction >= 0.0))
+                a.fail(3, fmt::format("the viscous friction B must not be negative, got {}",
+                                      p.friction));
         }
         _config.ports.push_back(std::move(p));
     }
@@ -267,8 +271,9 @@ std::string toKeywordText(const CosimConfig& c, bool withConnection) {
                                    p.regionAxis[2], p.regionMin, p.regionMax);
         } else {
             out +=
-                fmt::format("*COSIM_MECHANICAL_PORT\n{},{},{},{},{},{}\n{},{},{}\n", p.name, p.part,
-                            p.nodeSet, p.symmetry, p.x0, p.start, p.axis[0], p.axis[1], p.axis[2]);
+                fmt::format("*COSIM_MECHANICAL_PORT\n{},{},{},{},{},{}\n{},{},{},{}\n", p.name, p.part,
+                            p.nodeSet, p.symmetry, p.x0, p.start, p.axis[0], p.axis[1], p.axis[2],
+                            p.friction);
         }
     }
     const ControlConfig& k = c.control;

@@ -40,7 +40,8 @@ struct PortConfig {
     // Mechanical: a part or a node set, the axis, the system side's position at the start.
     int part = 0, nodeSet = 0;
     std::array<double, 3> axis{1.0, 0.0, 0.0};
-    double x0 = 0.0; // m
+    double x0 = 0.0;       // m
+    double friction = 0.0; // N s/m: the part's viscous friction along the axis (whole structure)
     // The node's effort at the start time: a cavity's pressure P0 [Pa] (1e5), a part's force F0
     // [N] (0). The FMU's start values of NAME.c and NAME.p (NAME.f): what an importer that sets no
     // input before fmi2ExitInitializationMode (Hopsan's FMIWrapperQ) sends at t_0.

@@ -50,7 +50,7 @@ Cavity_B,2,4
 *COSIM_MECHANICAL_PORT
 $ NAME               PID      NSID       SYM        X0
 Piston                  10                 4.0     0.002
-1.0       0.0       0.0
+1.0       0.0       0.0       20.0
 *COSIM_MECHANICAL_PORT
 Valve,,7,4
 *COSIM_CONTROL
@@ -80,6 +80,8 @@ TEST(CosimConfig, ReadsThePercussionUnitsConfiguration) {
     EXPECT_EQ(c.ports[1].segmentSet, 2);
     EXPECT_EQ(c.ports[2].part, 10);
     EXPECT_DOUBLE_EQ(c.ports[2].x0, 0.002);
+    EXPECT_DOUBLE_EQ(c.ports[2].friction, 20.0);
+    EXPECT_DOUBLE_EQ(c.ports[3].friction, 0.0); // B blank: no friction
     EXPECT_EQ(c.ports[3].nodeSet, 7);
     EXPECT_EQ(c.ports[3].axis, (std::array<double, 3>{1.0, 0.0, 0.0})); // the default axis
     EXPECT_DOUBLE_EQ(c.control.dt, 1e-6);
@@ -165,6 +167,8 @@ TEST(CosimConfig, BadInputNamesFileAndLine) {
     EXPECT_TRUE(has(e, "c.k:2") && has(e, "SSID")) << e;
     e = errorOf("d.k", "*COSIM_MECHANICAL_PORT\nP,1,2,1\n" + control);
     EXPECT_TRUE(has(e, "d.k:2") && has(e, "one of PID")) << e;
+    e = errorOf("d2.k", "*COSIM_MECHANICAL_PORT\nP,1,,1\n1,0,0,-3\n" + control);
+    EXPECT_TRUE(has(e, "d2.k:3") && has(e, "friction B") && has(e, "negative")) << e;
     e = errorOf("e.k", "*COSIM_HYDRAULIC_PORT\nA,1,-4\n" + control);
     EXPECT_TRUE(has(e, "e.k:2") && has(e, "SYM") && has(e, "positive")) << e;
     e = errorOf("f.k", "*COSIM_HYDRAULIC_PORT\nA,1,1\n*COSIM_CONTROL\n1e-6,0,0.1,IMPLICIT\n");

@@ -159,6 +159,9 @@ int Solver::addMotionPort(const MotionPortSpec& spec) {
                  "fe: {}: the symmetry factor must be positive, got {}", p.name, spec.symmetry);
     p.k = spec.symmetry;
     p.axis = unitAxis(spec.axis, p.name);
+    KOPPLA_CHECK(std::isfinite(spec.damping) && spec.damping >= 0.0,
+                 "fe: {}: the viscous friction must not be negative, got {}", p.name, spec.damping);
+    p.damping = spec.damping;
     for (std::size_t b = 0; b < s.bodies.size() && spec.part > 0; ++b)
         if (s.bodies[b].part == spec.part) p.body = int(b);
     if (p.body >= 0) {
@@ -344,9 +347,10 @@ void Solver::Impl::portPredictor(double w) {
     // RigidBody::gather; direct terms act in portDirectForces).
     for (CouplingPort& p : ports) {
         p.flowMinus = p.k * portVelocity(p, v.data(), bodies);
+        // The force's effort: the node's c + Zc s and the port's own friction B s (motion ports).
         const double e = scheme == CouplingScheme::Exact
-                             ? p.state.c + p.state.Zc * (1.0 - w) * p.flowMinus
-                             : p.state.c + p.state.Zc * p.input.laggedFlow;
+                             ? p.state.c + (p.state.Zc + p.damping) * (1.0 - w) * p.flowMinus
+                             : p.state.c + p.state.Zc * p.input.laggedFlow + p.damping * p.flowMinus;
         p.state.effort = e;
         if (e == 0.0) continue;
         for (std::size_t l = 0; l < p.nodes.size(); ++l) { // none for a direct (rigid part) port
@@ -422,7 +426,7 @@ void Solver::Impl::portCorrector(double w, double dtn) {
         for (int i = 0; i < k; ++i) {
             for (int j = 0; j < k; ++j) {
                 const CouplingPort& pj = ports[std::size_t(j)];
-                A[std::size_t(i * k + j)] *= w * dtn * pj.state.Zc * pj.k;
+                A[std::size_t(i * k + j)] *= w * dtn * (pj.state.Zc + pj.damping) * pj.k;
             }
             A[std::size_t(i * k + i)] += 1.0;
             portRhs[std::size_t(i)] = ports[std::size_t(i)].uStar;
@@ -434,9 +438,8 @@ void Solver::Impl::portCorrector(double w, double dtn) {
         for (int i = 0; i < k; ++i) {
             CouplingPort& p = ports[std::size_t(i)];
             const double u = portRhs[std::size_t(i)];
-            const double lambda = w * dtn * p.state.Zc * p.k * u;
+            const double lambda = w * dtn * (p.state.Zc + p.damping) * p.k * u;
             p.uStar = u;
-            p.state.effort = p.state.c + p.state.Zc * ((1.0 - w) * p.flowMinus + w * p.k * u);
             if (lambda == 0.0) continue;
             for (int l : p.freeLocal) {
                 const int n = p.nodes[std::size_t(l)];
@@ -461,10 +464,13 @@ void Solver::Impl::portCorrector(double w, double dtn) {
         for (std::size_t b = 0; b < bodies.size(); ++b)
             if (touched[b]) bodies[b].syncMomentum();
     }
-    // The flows at t^n and the model's power.
+    // The flows at t^n, the system side's effort e = c + Zc s and the model's power (the port's
+    // friction is dissipated in the structure: its power is the structure's loss, not exchanged).
     for (CouplingPort& p : ports) {
         p.state.flow = (1.0 - w) * p.flowMinus + w * p.k * p.uStar;
-        p.power = -p.state.effort * p.state.flow / p.k;
+        if (scheme == CouplingScheme::Exact) p.state.effort = p.state.c + p.state.Zc * p.state.flow;
+        else p.state.effort = p.state.c + p.state.Zc * p.input.laggedFlow;
+        p.power = -(p.state.effort + p.damping * p.state.flow) * p.state.flow / p.k;
     }
 }
 

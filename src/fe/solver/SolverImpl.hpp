@@ -95,7 +95,8 @@ struct CouplingPort {
     Vec3 axis{};
     std::vector<double> weights;
     int body = -1;
-    double mass = 0.0; // the model's moving mass, kg
+    double mass = 0.0;    // the model's moving mass, kg
+    double damping = 0.0; // viscous friction B along the axis (whole structure), N s/m
     // The port's distinct nodes (global index per local index), b this cycle (3 per local node),
     // the local indices of the deformable ones and the rigid bodies' terms.
     std::vector<int> nodes;

@@ -209,8 +209,9 @@ TEST(FeCoupling, ExactDashpotIsStableWhereTheLaggedOneDiverges) {
               10 * runDashpot(piston, tau, tau / 20, CouplingScheme::Exact, 5 * tau).vError);
 }
 
-// A motion port on a rigid part: the system side's node pushes back with f = c + Zc v, so
-//   m dv/dt = -(c + Zc v)   =>   v(t) = -c / Zc (1 - exp(-Zc t / m)),
+// A motion port on a rigid part: the system side's node pushes back with f = c + Zc v and the
+// part's friction with B v, so
+//   m dv/dt = -(c + (Zc + B) v)   =>   v(t) = -c / (Zc + B) (1 - exp(-(Zc + B) t / m)),
 // with the part a quarter of the structure (symmetry 4: mass and force of the whole).
 TEST(FeCoupling, MotionPortOnARigidPartFollowsTheClosedForm) {
     RigidPiston piston;
@@ -218,8 +219,11 @@ TEST(FeCoupling, MotionPortOnARigidPartFollowsTheClosedForm) {
     MotionPortSpec spec;
     spec.part = 1;
     spec.symmetry = 4.0;
+    // Half the damping is the system side's Zc, half the part's own friction B (MotionPortSpec):
+    // m dv/dt = -(c + (Zc + B) v), the system side's node f = c + Zc v.
+    const double m = 4.0 * piston.mass, c = 50.0, tau = 1e-3, Zc = 0.5 * m / tau, dt = tau / 50;
+    spec.damping = 0.5 * m / tau;
     const int port = s.addMotionPort(spec);
-    const double m = 4.0 * piston.mass, c = 50.0, tau = 1e-3, Zc = m / tau, dt = tau / 50;
     EXPECT_REL_NEAR(s.portState(port).mass, m, 1e-12);
     double err = 0.0;
     for (int n = 1; n <= 250; ++n) {
@@ -227,15 +231,17 @@ TEST(FeCoupling, MotionPortOnARigidPartFollowsTheClosedForm) {
         s.setTimeTarget(n * dt);
         s.step();
         const PortState st = s.portState(port);
-        const double v = -c / Zc * (1.0 - std::exp(-st.time / tau));
-        err = std::max(err, std::fabs(st.flow - v) / (c / Zc));
+        const double v = -c / (m / tau) * (1.0 - std::exp(-st.time / tau));
+        err = std::max(err, std::fabs(st.flow - v) / (c * tau / m));
         EXPECT_NEAR(st.effort, c + Zc * st.flow, 1e-12 * c);
     }
     EXPECT_LT(err, 1e-3);
     // x^n: the centre's displacement, the integral of v (central difference: exact for v linear).
     const PortState st = s.portState(port);
-    const double x = -c / Zc * (st.time - tau * (1.0 - std::exp(-st.time / tau)));
+    const double x = -c * tau / m * (st.time - tau * (1.0 - std::exp(-st.time / tau)));
     EXPECT_REL_NEAR(st.displacement, x, 2e-3);
+    spec.damping = -1.0;
+    EXPECT_THROW(s.addMotionPort(spec), Error);
 }
 
 // A motion port on a deformable bar: the mass-weighted mean velocity obeys Newton for the whole
