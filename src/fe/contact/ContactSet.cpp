@@ -375,6 +375,8 @@ std::size_t ContactSet::activePairs() const {
 const std::vector<std::string>& ContactSet::warnings() const {
     return _impl->warnings;
 }
+std::span<const int> ContactSet::nodes() const { return _impl->contactNodes; }
+
 std::size_t ContactSet::tiedNodes() const {
     std::size_t n = 0;
     for (const auto& t : _impl->tied) n += t.nodes.size();

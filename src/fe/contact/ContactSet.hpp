@@ -65,6 +65,8 @@ class ContactSet {
     std::size_t candidatePairs() const; // node-segment pairs from the last search (all sides)
     std::size_t searchCount() const;    // how many searches addForces has done
     std::size_t tiedNodes() const;      // nodes tied by *CONTACT_TIED_SURFACE_TO_SURFACE
+    // Every node the contacts can load (the mesh's node indices).
+    std::span<const int> nodes() const;
 
   private:
     struct Impl;

@@ -104,7 +104,7 @@ void integrateRigidBody(RigidBody& body, const std::vector<std::array<Vec3, 8>>&
 void RigidBody::gather(const std::vector<double>& f, const std::vector<double>& x) {
     force = {0, 0, 0};
     torque = {0, 0, 0};
-    for (int n : nodes) {
+    for (int n : loaded) {
         const Vec3 fn = {f[3 * std::size_t(n)], f[3 * std::size_t(n) + 1], f[3 * std::size_t(n) + 2]};
         const Vec3 r = {x[3 * std::size_t(n)] - centre[0], x[3 * std::size_t(n) + 1] - centre[1],
                         x[3 * std::size_t(n) + 2] - centre[2]};
@@ -143,10 +143,16 @@ void RigidBody::advanceVelocity(double dtn) {
 }
 
 void RigidBody::advancePosition(double dt, std::vector<double>& x, std::vector<double>& v) {
+    const bool translating = velocity != Vec3{0.0, 0.0, 0.0};
+    const bool turning = omega != Vec3{0.0, 0.0, 0.0};
+    // A body at rest whose nodes already hold its position and zero velocity: nothing to write
+    // (a fixed housing costs nothing per cycle).
+    if (!translating && !turning && placed && !offsets.empty()) return;
     for (int c = 0; c < 3; ++c) centre[std::size_t(c)] += dt * velocity[std::size_t(c)];
     // Rodrigues: exp(dt [omega]x).
     const Vec3 th = {dt * omega[0], dt * omega[1], dt * omega[2]};
     const double a = std::sqrt(th[0] * th[0] + th[1] * th[1] + th[2] * th[2]);
+    bool turned = offsets.empty();
     if (a > 0.0) {
         const Vec3 k = {th[0] / a, th[1] / a, th[2] / a};
         const double s = std::sin(a), c1 = 1.0 - std::cos(a);
@@ -156,17 +162,36 @@ void RigidBody::advancePosition(double dt, std::vector<double>& x, std::vector<d
         for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j) E[i][j] = (i == j ? 1.0 : 0.0) + s * K[i][j] + c1 * K2[i][j];
         Q = mul(E, Q);
+        turned = true;
     }
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-        const Vec3 r0 = {offsets0[3 * i], offsets0[3 * i + 1], offsets0[3 * i + 2]};
-        const Vec3 r = mul(Q, r0);
-        const Vec3 wr = cross(omega, r);
-        const std::size_t n = 3 * std::size_t(nodes[i]);
-        for (int c = 0; c < 3; ++c) {
-            x[n + std::size_t(c)] = centre[std::size_t(c)] + r[std::size_t(c)];
-            v[n + std::size_t(c)] = velocity[std::size_t(c)] + wr[std::size_t(c)];
+    if (turned) { // the offsets turn with Q; a translating body keeps them
+        offsets.resize(offsets0.size());
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            const Vec3 r = mul(Q, Vec3{offsets0[3 * i], offsets0[3 * i + 1], offsets0[3 * i + 2]});
+            for (std::size_t c = 0; c < 3; ++c) offsets[3 * i + c] = r[c];
         }
     }
+    const double* o = offsets.data();
+    if (turning) {
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            const Vec3 r = {o[3 * i], o[3 * i + 1], o[3 * i + 2]};
+            const Vec3 wr = cross(omega, r);
+            const std::size_t n = 3 * std::size_t(nodes[i]);
+            for (std::size_t c = 0; c < 3; ++c) {
+                x[n + c] = centre[c] + r[c];
+                v[n + c] = velocity[c] + wr[c];
+            }
+        }
+    } else {
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            const std::size_t n = 3 * std::size_t(nodes[i]);
+            for (std::size_t c = 0; c < 3; ++c) {
+                x[n + c] = centre[c] + o[3 * i + c];
+                v[n + c] = velocity[c];
+            }
+        }
+    }
+    placed = !translating && !turning;
 }
 
 void RigidBody::setVelocityFromNodes(const std::vector<double>& v, const std::vector<double>& nodeMass,

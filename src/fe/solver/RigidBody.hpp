@@ -34,8 +34,17 @@ struct RigidBody {
     Vec3 prescribedV{}, prescribedW{};
     std::vector<int> nodes;
     std::vector<double> offsets0; // X - centre0, 3 per node
+    std::vector<double> offsets;  // Q (X - centre0): the current offsets, recomputed when Q turns
+    bool placed = false;          // the nodes hold x = centre + offsets and v = 0 (a body at rest)
+    // The nodes that anything but the body itself can load (shared with a deformable element, on
+    // a contact surface, a pressure load or a coupling port): the only ones whose force can be
+    // nonzero, so the force is summed and cleared over these (Solver::Impl::markLoadedNodes).
+    std::vector<int> loaded;
 
-    // Force and torque from the nodal forces f (3 per node) at positions x.
+    // Fixed in all six degrees of freedom and not prescribed: it never moves (a housing).
+    bool still() const { return fixedT == 7u && fixedR == 7u && prescribed == 0u; }
+
+    // Force and torque from the nodal forces f (3 per node) at positions x, over the loaded nodes.
     void gather(const std::vector<double>& f, const std::vector<double>& x);
     // v^{n+1/2}, omega^{n+1/2} from the force and torque at t^n over dtn (the mean of the two
     // half steps), constraints and prescribed components applied.

@@ -157,6 +157,7 @@ Solver::Solver(const Model& model, SolverOptions options) : _impl(std::make_uniq
     s.buildInitialVelocities();
     s.buildLoads();
     s.buildContact();
+    s.markLoadedNodes();
     s.vOld = s.v;
     if (s.external) {
         s.fExt.assign(s.x.size(), 0.0);
@@ -271,9 +272,11 @@ void Solver::step() {
             v[j] = (fx & (1u << c)) ? 0.0 : vi + wi * f[j];
         }
     }
-    for (const auto& b : s.bodies)
-        for (int n : b.nodes)
+    for (const auto& b : s.bodies) { // v^{n-1/2} where the external work needs it
+        if (b.still() && b.placed) continue; // v = vOld = 0 on its nodes
+        for (int n : b.loaded)
             for (int c = 0; c < 3; ++c) vOld[3 * std::size_t(n) + std::size_t(c)] = v[3 * std::size_t(n) + std::size_t(c)];
+    }
     s.applyMotions(s.t, dtn, dtNew);
     if (!s.motions.empty()) s.motionEnergy(dtOld);
 
@@ -281,8 +284,9 @@ void Solver::step() {
     if (!s.bodies.empty()) s.prescribeBodies(s.t, dtn, dtNew);
     for (std::size_t bi = 0; bi < s.bodies.size(); ++bi) {
         RigidBody& b = s.bodies[bi];
-        b.gather(s.f, s.x);
-        for (int n : b.nodes)
+        // A still body's force and torque do no work (its velocities are zero): not summed.
+        if (!b.still()) b.gather(s.f, s.x);
+        for (int n : b.loaded)
             for (int c = 0; c < 3; ++c) f[3 * std::size_t(n) + std::size_t(c)] = 0.0;
         s.bodyV0[bi] = b.velocity;
         s.bodyW0[bi] = b.omega;
@@ -371,7 +375,7 @@ void Solver::step() {
     finite = std::isfinite(kinetic);
     if (fe) // loads on rigid-body nodes (the body moved them)
         for (const auto& b : s.bodies)
-            for (int n : b.nodes)
+            for (int n : b.loaded)
                 for (int c = 0; c < 3; ++c) {
                     const std::size_t j = 3 * std::size_t(n) + std::size_t(c);
                     work += (fe[j] + fp[j]) * vo[j];
@@ -440,6 +444,26 @@ void Solver::elementStresses(std::span<double> out) const {
         } else {
             for (int c = 0; c < 6; ++c) o[c] = st[std::size_t(c) * kLanes + std::size_t(l)];
         }
+    }
+}
+
+void Solver::Impl::markLoadedNodes() {
+    if (bodies.empty()) return;
+    std::vector<std::uint8_t> load(std::size_t(nodeCount), 0);
+    for (std::size_t e = 0; e < elementNodes.size(); ++e)
+        if (elementGroup[e] >= 0)
+            for (int n : elementNodes[e]) load[std::size_t(n)] = 1;
+    if (contact)
+        for (int n : contact->nodes()) load[std::size_t(n)] = 1;
+    for (const PressureLoad& pl : pressureLoads)
+        for (const Segment& seg : pl.segments)
+            for (int n : seg) load[std::size_t(n)] = 1;
+    for (const CouplingPort& p : ports)
+        for (int n : p.nodes) load[std::size_t(n)] = 1;
+    for (RigidBody& b : bodies) {
+        b.loaded.clear();
+        for (int n : b.nodes)
+            if (load[std::size_t(n)]) b.loaded.push_back(n);
     }
 }
 

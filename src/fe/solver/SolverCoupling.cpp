@@ -208,6 +208,7 @@ void Solver::Impl::addPort(CouplingPort&& port) {
     }
     port.input = PortInput::constant(0.0);
     ports.push_back(std::move(port));
+    markLoadedNodes();
     const std::size_t k = ports.size();
     portMatrix.assign(k * k, 0.0);
     portRhs.assign(k, 0.0);

@@ -198,6 +198,8 @@ struct Solver::Impl {
     void buildInitialVelocities();
     void buildLoads();
     void buildContact();
+    // Each rigid body's loaded nodes (RigidBody::loaded): after the contacts, loads and each port.
+    void markLoadedNodes();
     int nodeOf(int id, const char* card) const;
     const NodeSet& nodeSet(int id, const char* card) const;
     const SegmentSet& segmentSet(int id, const char* card) const;
