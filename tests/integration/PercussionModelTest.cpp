@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
@@ -106,10 +107,17 @@ TEST_P(PercussionBehaviour, StrokeAndFrequencyAreThePapers) {
     ASSERT_GE(cycles.counted().size(), 3u);
     EXPECT_REL_NEAR(cycles.meanStroke, 0.08, 0.10); // paper: stroke ~ 0.08 m
     EXPECT_REL_NEAR(cycles.frequency, 23.0, 0.10);  // paper: impact frequency ~ 23 Hz
-    // Steady after two working cycles: cycle-to-cycle variation below 1 %.
-    ASSERT_TRUE(cycles.periodVariation && cycles.strokeVariation);
-    EXPECT_LT(*cycles.periodVariation, 0.01);
-    EXPECT_LT(*cycles.strokeVariation, 0.01);
+    // Steady after two working cycles: from the third cycle on, every period and stroke within
+    // 0.2 % of each other (max / min - 1 over all counted cycles, not only neighbours; the
+    // reference model measured 0.054 % / 0.06 %, before issue 12's dissipative cushion 1.0 %).
+    ASSERT_GE(cycles.counted().size(), 4u);
+    double pMin = 1e9, pMax = 0.0, sMin = 1e9, sMax = 0.0;
+    for (const auto& c : cycles.counted()) {
+        pMin = std::min(pMin, c.period), pMax = std::max(pMax, c.period);
+        sMin = std::min(sMin, c.stroke()), sMax = std::max(sMax, c.stroke());
+    }
+    EXPECT_LT(pMax / pMin - 1.0, 0.002);
+    EXPECT_LT(sMax / sMin - 1.0, 0.002);
     // Inside the piston's mechanical end stops: the cushion stops it first.
     ASSERT_GT(r.pistonStop, 0.0);
     for (const auto& c : cycles.counted()) {
