@@ -24,6 +24,7 @@ StructureCoupling::StructureCoupling(const fe::Model& model, const CosimConfig& 
                 fe::PressurePortSpec spec;
                 spec.segmentSet = p.segmentSet;
                 spec.symmetry = p.symmetry;
+                spec.cavitation = p.cavitation;
                 if (p.region) {
                     spec.regionAxis = p.regionAxis;
                     spec.regionMin = p.regionMin;

@@ -92,6 +92,10 @@ struct PressurePortSpec {
     // is zero.
     Vec3 regionAxis{};
     double regionMin = 0.0, regionMax = 0.0;
+    // Cavitation: the oil cannot pull, p >= 0. Where c + Zc q would be negative the port's
+    // pressure is 0 (its c and Zc taken as zero for the cycle, Hopsan's HydraulicCylinderQ), the
+    // flow still q. Off: any pressure.
+    bool cavitation = true;
 };
 
 struct MotionPortSpec {
@@ -123,6 +127,7 @@ struct PortState {
     double effort = 0.0;      // e: p [Pa] or f [N]
     double area = 0.0;        // pressure port: active wetted area of the whole structure, m^2
     int activeSegments = 0;   // pressure port, in the model
+    bool cavitating = false;  // pressure port: held at p = 0 in the last cycle
     double displacement = 0.0; // motion port: mean displacement along the axis since t = 0, m
     double mass = 0.0;        // motion port: the moving mass of the whole structure, kg
 };

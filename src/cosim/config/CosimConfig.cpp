@@ -25,7 +25,8 @@ constexpr auto T = FieldKind::Text;
 // Card layouts (docs/theory/cosim.md §2). Names are 20 columns, numbers 10.
 constexpr Field kConnection[] = {{"HOST", 40, T}, {"PORT", 10, I}, {"TIMEOUT", 10, R}};
 constexpr Field kToken[] = {{"TOKEN", 80, T}};
-constexpr Field kHydraulic[] = {{"NAME", 20, T}, {"SSID", 10, I}, {"SYM", 10, R}, {"P0", 10, R}};
+constexpr Field kHydraulic[] = {
+    {"NAME", 20, T}, {"SSID", 10, I}, {"SYM", 10, R}, {"P0", 10, R}, {"CAV", 10, I}};
 constexpr Field kRegion[] = {
     {"AX", 10, R}, {"AY", 10, R}, {"AZ", 10, R}, {"MIN", 10, R}, {"MAX", 10, R}};
 constexpr Field kMechanical[] = {{"NAME", 20, T}, {"PID", 10, I}, {"NSID", 10, I},
@@ -141,6 +142,10 @@ class Reader {
             c.fail(1, "the segment set of the wetted surfaces is needed (a positive id)");
         p.symmetry = positive(c, 2, 1.0);
         p.start = c.real(3, 1e5); // blank: 1e5 (0 is a pressure too: no EQ.0 default here)
+        const int cav = c.integer(4, 1);
+        if (cav != 0 && cav != 1)
+            c.fail(4, fmt::format("CAV is 1 (the cavity cannot pull: p >= 0) or 0, got {}", cav));
+        p.cavitation = cav == 1;
         if (b.cards.size() > 1 && !dyna::isBlank(b.cards[1].text)) {
             const Card r = card(b, 1, kRegion);
             p.region = true;
@@ -264,8 +269,8 @@ std::string toKeywordText(const CosimConfig& c, bool withConnection) {
     }
     for (const PortConfig& p : c.ports) {
         if (p.kind == PortKind::Hydraulic) {
-            out += fmt::format("*COSIM_HYDRAULIC_PORT\n{},{},{},{}\n", p.name, p.segmentSet,
-                               p.symmetry, p.start);
+            out += fmt::format("*COSIM_HYDRAULIC_PORT\n{},{},{},{},{}\n", p.name, p.segmentSet,
+                               p.symmetry, p.start, p.cavitation ? 1 : 0);
             if (p.region)
                 out += fmt::format("{},{},{},{},{}\n", p.regionAxis[0], p.regionAxis[1],
                                    p.regionAxis[2], p.regionMin, p.regionMax);

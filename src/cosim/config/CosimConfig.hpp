@@ -42,6 +42,7 @@ struct PortConfig {
     std::array<double, 3> axis{1.0, 0.0, 0.0};
     double x0 = 0.0;       // m
     double friction = 0.0; // N s/m: the part's viscous friction along the axis (whole structure)
+    bool cavitation = true; // hydraulic: the cavity cannot pull (p >= 0, HydraulicCylinderQ's rule)
     // The node's effort at the start time: a cavity's pressure P0 [Pa] (1e5), a part's force F0
     // [N] (0). The FMU's start values of NAME.c and NAME.p (NAME.f): what an importer that sets no
     // input before fmi2ExitInitializationMode (Hopsan's FMIWrapperQ) sends at t_0.

@@ -103,8 +103,11 @@ inline CoupledRun runCoupled(const fs::path& hmf, const fs::path& deck, const Co
 }
 
 // The 1D reference: the same kind of model without FMU.
-inline Table runSystem(const fs::path& hmf, double dt, double stop) {
-    hmf::ModelFile m = hmf::loadModel(hmf);
+inline Table runSystem(const fs::path& hmf, double dt, double stop,
+                       std::vector<std::pair<std::string, std::string>> overrides = {}) {
+    hmf::LoadOptions lo;
+    lo.overrides = std::move(overrides);
+    hmf::ModelFile m = hmf::loadModel(hmf, lo);
     tlm::SimulationSettings s = m.settings;
     s.timestep = dt;
     s.stopTime = stop;

@@ -117,6 +117,7 @@ int Solver::addPressurePort(const PressurePortSpec& spec) {
     KOPPLA_CHECK(std::isfinite(spec.symmetry) && spec.symmetry > 0.0,
                  "fe: {}: the symmetry factor must be positive, got {}", p.name, spec.symmetry);
     p.k = spec.symmetry;
+    p.cavitation = spec.cavitation;
     const SegmentSet& set = s.segmentSet(spec.segmentSet, "coupling port");
     KOPPLA_CHECK(!set.segments.empty(), "fe: {}: the segment set is empty", p.name);
     std::unordered_map<int, int> local;
@@ -211,7 +212,10 @@ void Solver::Impl::addPort(CouplingPort&& port) {
     markLoadedNodes();
     const std::size_t k = ports.size();
     portMatrix.assign(k * k, 0.0);
+    portMobility.assign(k * k, 0.0);
     portRhs.assign(k, 0.0);
+    portFixed.assign(k, 0.0);
+    portCavitating.assign(k, 0);
     if (!motions.empty() && prescribedMask.empty())
         prescribedMask.assign(std::size_t(nodeCount), 0);
     bodyTouched.assign(bodies.size(), 0);
@@ -352,8 +356,12 @@ void Solver::Impl::portPredictor(double w) {
         const double e = scheme == CouplingScheme::Exact
                              ? p.state.c + (p.state.Zc + p.damping) * (1.0 - w) * p.flowMinus
                              : p.state.c + p.state.Zc * p.input.laggedFlow + p.damping * p.flowMinus;
-        p.state.effort = e;
-        if (e == 0.0) continue;
+        // An explicit effort (Lagged, or the first cycle) is the whole effort: cavitation clamps it
+        // here; the exact one is checked after the solve (portCorrector).
+        const bool whole = scheme != CouplingScheme::Exact || w == 0.0;
+        p.state.cavitating = p.cavitation && whole && e < 0.0;
+        p.state.effort = p.state.cavitating ? 0.0 : e;
+        if (p.state.effort == 0.0) continue;
         for (std::size_t l = 0; l < p.nodes.size(); ++l) { // none for a direct (rigid part) port
             const std::size_t n = 3 * std::size_t(p.nodes[l]);
             for (int d = 0; d < 3; ++d) f[n + std::size_t(d)] -= e * p.b[3 * l + std::size_t(d)];
@@ -423,24 +431,54 @@ void Solver::Impl::portCorrector(double w, double dtn) {
             A[std::size_t(pp.i * k + pp.j)] += g;
             A[std::size_t(pp.j * k + pp.i)] += g;
         }
-        // (I + w dt G D) u = b^T v*.
-        for (int i = 0; i < k; ++i) {
+        // (I + w dt G D) u = b^T v* - G lambda_fixed: a cavitating port's impulse is fixed, the one
+        // that cancels its predicted force (its pressure is 0 over the cycle); the others are
+        // dashpots. A port whose exact pressure c + Zc s comes out negative cavitates and the
+        // system is solved again (at most once more per port, as Hopsan's cylinder).
+        std::copy(A.begin(), A.end(), portMobility.begin());
+        const std::vector<double>& G = portMobility;
+        std::fill(portCavitating.begin(), portCavitating.end(), 0);
+        for (;;) {
             for (int j = 0; j < k; ++j) {
                 const CouplingPort& pj = ports[std::size_t(j)];
-                A[std::size_t(i * k + j)] *= w * dtn * (pj.state.Zc + pj.damping) * pj.k;
+                portFixed[std::size_t(j)] = portCavitating[std::size_t(j)] ? -dtn * pj.state.effort : 0.0;
             }
-            A[std::size_t(i * k + i)] += 1.0;
-            portRhs[std::size_t(i)] = ports[std::size_t(i)].uStar;
+            for (int i = 0; i < k; ++i) {
+                double rhs = ports[std::size_t(i)].uStar;
+                for (int j = 0; j < k; ++j) {
+                    const CouplingPort& pj = ports[std::size_t(j)];
+                    const double g = G[std::size_t(i * k + j)];
+                    if (portCavitating[std::size_t(j)]) {
+                        A[std::size_t(i * k + j)] = 0.0;
+                        rhs -= g * portFixed[std::size_t(j)];
+                    } else {
+                        A[std::size_t(i * k + j)] = g * w * dtn * (pj.state.Zc + pj.damping) * pj.k;
+                    }
+                }
+                A[std::size_t(i * k + i)] += 1.0;
+                portRhs[std::size_t(i)] = rhs;
+            }
+            solveDense(A, portRhs, k);
+            bool again = false;
+            for (int i = 0; i < k; ++i) {
+                const CouplingPort& p = ports[std::size_t(i)];
+                if (!p.cavitation || portCavitating[std::size_t(i)]) continue;
+                const double flow = (1.0 - w) * p.flowMinus + w * p.k * portRhs[std::size_t(i)];
+                if (p.state.c + p.state.Zc * flow < 0.0) portCavitating[std::size_t(i)] = again = true;
+            }
+            if (!again) break;
         }
-        solveDense(A, portRhs, k);
         // v^{n+1/2} = v* - M^-1 sum lambda_i b_i.
         std::vector<std::uint8_t>& touched = bodyTouched;
         std::fill(touched.begin(), touched.end(), 0);
         for (int i = 0; i < k; ++i) {
             CouplingPort& p = ports[std::size_t(i)];
             const double u = portRhs[std::size_t(i)];
-            const double lambda = w * dtn * (p.state.Zc + p.damping) * p.k * u;
+            const double lambda = portCavitating[std::size_t(i)]
+                                      ? portFixed[std::size_t(i)]
+                                      : w * dtn * (p.state.Zc + p.damping) * p.k * u;
             p.uStar = u;
+            p.state.cavitating = portCavitating[std::size_t(i)] != 0;
             if (lambda == 0.0) continue;
             for (int l : p.freeLocal) {
                 const int n = p.nodes[std::size_t(l)];
@@ -469,7 +507,8 @@ void Solver::Impl::portCorrector(double w, double dtn) {
     // friction is dissipated in the structure: its power is the structure's loss, not exchanged).
     for (CouplingPort& p : ports) {
         p.state.flow = (1.0 - w) * p.flowMinus + w * p.k * p.uStar;
-        if (scheme == CouplingScheme::Exact) p.state.effort = p.state.c + p.state.Zc * p.state.flow;
+        if (p.state.cavitating) p.state.effort = 0.0; // held at p = 0 (the predictor's or the solve's)
+        else if (scheme == CouplingScheme::Exact) p.state.effort = p.state.c + p.state.Zc * p.state.flow;
         else p.state.effort = p.state.c + p.state.Zc * p.input.laggedFlow;
         p.power = -(p.state.effort + p.damping * p.state.flow) * p.state.flow / p.k;
     }

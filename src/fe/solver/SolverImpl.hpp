@@ -97,6 +97,7 @@ struct CouplingPort {
     int body = -1;
     double mass = 0.0;    // the model's moving mass, kg
     double damping = 0.0; // viscous friction B along the axis (whole structure), N s/m
+    bool cavitation = false; // pressure port: p >= 0 (PressurePortSpec::cavitation)
     // The port's distinct nodes (global index per local index), b this cycle (3 per local node),
     // the local indices of the deformable ones and the rigid bodies' terms.
     std::vector<int> nodes;
@@ -170,6 +171,8 @@ struct Solver::Impl {
     CouplingScheme scheme = CouplingScheme::Exact;
     std::vector<std::uint8_t> prescribedMask; // per node, bit c: v_c prescribed this cycle
     std::vector<double> portMatrix, portRhs;  // the k x k solve (no allocation per cycle)
+    std::vector<double> portMobility, portFixed; // G (k x k) and the cavitating ports' impulses
+    std::vector<std::uint8_t> portCavitating;
     std::vector<std::uint8_t> bodyTouched;    // scratch of portCorrector
     std::vector<Vec3> bodyV0, bodyW0;         // rigid bodies' v^{n-1/2}, omega^{n-1/2} (step)
     std::vector<RigidBody> bodies;
