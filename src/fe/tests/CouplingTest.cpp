@@ -142,7 +142,11 @@ DashpotRun runDashpot(const RigidPiston& piston, double tau, double dt, Coupling
     Solver s(piston.model);
     EXPECT_EQ(s.stepLimit(), StepLimit::Target); // nothing limits a rigid model without contact
     s.setCouplingScheme(scheme);
-    const int port = s.addPressurePort({piston.face, symmetry});
+    PressurePortSpec spec{piston.face, symmetry};
+    // The closed form is the linear dashpot's, whose pressure c + Zc q tends to 0 (and overshoots
+    // below it at the large steps): without cavitation.
+    spec.cavitation = false;
+    const int port = s.addPressurePort(spec);
     const double c = 1e6, A = symmetry * piston.A, m = symmetry * piston.mass;
     const double Zc = m / (tau * A * A);
     s.setPortInput(port, PortInput::constant(c, Zc));
