@@ -29,12 +29,12 @@ Model blockModel(int elform) {
     spec.divisions = {50, 20, 20};
     const BlockMesh mesh(spec);
     Model m = makeElasticBlockModel(mesh, 7850.0, 2.1e11, 0.3, elform, 1.0);
-    m.nodeSets.push_back({1, mesh.faceNodes(BlockFace::XMin)});
+    m.nodeSets.push_back({1, mesh.faceNodes(BlockFace::XMin), {}});
     Spc wall;
     wall.nodeSet = 1;
     wall.dof = {true, false, false, false, false, false};
     m.spcs.push_back(wall);
-    NodeSet all{2, {}};
+    NodeSet all{2, {}, {}};
     for (const auto& n : mesh.nodes()) all.nodes.push_back(n.id);
     m.nodeSets.push_back(all);
     InitialVelocity iv;

@@ -2,6 +2,7 @@
 # is needed from the solver's folder; koppla_dyna does not link the solver.
 koppla_add_library(dyna
   SOURCES Card.cpp DeckReader.cpp DeckBuilder.cpp DeckBuilderConditions.cpp DeckBuilderContact.cpp DeckBuilderSets.cpp DeckGeometry.cpp
+  DeckWriter.cpp
   DEPENDS koppla::core)
 
 if(KOPPLA_BUILD_TESTS)

@@ -166,6 +166,11 @@ SourceLine DeckBuilder::optional(const Block& b, std::size_t index) {
     return {std::string_view{}, last.file, last.line};
 }
 
+std::string DeckBuilder::title(const Block& b) {
+    if (b.option != Option::Title || b.cards.empty()) return {};
+    return std::string(trim(b.cards.front().text));
+}
+
 void DeckBuilder::noMoreCards(const Block& b, std::size_t count) const {
     if (b.cards.size() > count)
         dyna::fail(blockWhere(b.context, b.cards[count]),

@@ -175,6 +175,8 @@ class DeckBuilder {
     const SourceLine& required(const Block& b, std::size_t index, std::string_view what) const;
     // An optional card: the block's line, or a blank line when the block ends before it.
     static SourceLine optional(const Block& b, std::size_t index);
+    // The title line of a block with the _TITLE option (trimmed), "" without it.
+    static std::string title(const Block& b);
     void noMoreCards(const Block& b, std::size_t count) const;
     std::uint32_t internKeyword(const std::string& keyword);
 

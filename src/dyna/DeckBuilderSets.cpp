@@ -69,6 +69,7 @@ void DeckBuilder::setNodeList(const Block& b) {
     const Card head(b.context, required(b, k, "card 1 (SID DA1 ...)"), kSetHead);
     fe::NodeSet set;
     set.id = positiveId(head, 0);
+    set.title = title(b);
     define(_nodeSets, set.id, head, 0, "node set", _model.nodeSets.size());
     set.nodes = listedIds(b, kNodeIds, RefKind::Node);
     _model.nodeSets.push_back(std::move(set));
@@ -118,6 +119,7 @@ void DeckBuilder::setNodeListGenerate(const Block& b) {
     const Card head(b.context, required(b, k, "card 1 (SID DA1 ...)"), kSetHead);
     fe::NodeSet set;
     set.id = positiveId(head, 0);
+    set.title = title(b);
     define(_nodeSets, set.id, head, 0, "node set", _model.nodeSets.size());
     set.nodes = generatedIds(b, RefKind::Node);
     _model.nodeSets.push_back(std::move(set));
@@ -148,6 +150,7 @@ void DeckBuilder::setSegment(const Block& b) {
     const Card head(b.context, required(b, k, "card 1 (SID DA1 ...)"), kSetHead);
     fe::SegmentSet set;
     set.id = positiveId(head, 0);
+    set.title = title(b);
     define(_segmentSets, set.id, head, 0, "segment set", _model.segmentSets.size());
     for (std::size_t j = k + 1; j < b.cards.size(); ++j) {
         if (isBlank(b.cards[j].text)) continue;

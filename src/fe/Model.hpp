@@ -61,12 +61,14 @@ struct Part {
 struct NodeSet {
     int id = 0;
     std::vector<int> nodes;
+    std::string title; // *SET_NODE_LIST_TITLE's title line ("" without one)
 };
 
 // A segment: 4 node ids (a triangle repeats its third node: N4 = N3).
 struct SegmentSet {
     int id = 0;
     std::vector<std::array<int, 4>> segments;
+    std::string title; // *SET_SEGMENT_TITLE's title line ("" without one)
 };
 
 struct PartSet {

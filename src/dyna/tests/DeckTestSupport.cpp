@@ -38,9 +38,10 @@ std::string describe(const fe::Model& m) {
                          x.con2);
     for (const auto& x : m.hourglasses)
         s += fmt::format("hourglass {} ihq {} qm {}\n", x.id, x.ihq, num(x.qm));
-    for (const auto& x : m.nodeSets) s += fmt::format("nodeset {}{}\n", x.id, list(x.nodes));
+    for (const auto& x : m.nodeSets)
+        s += fmt::format("nodeset {} '{}'{}\n", x.id, x.title, list(x.nodes));
     for (const auto& x : m.segmentSets) {
-        s += fmt::format("segset {}", x.id);
+        s += fmt::format("segset {} '{}'", x.id, x.title);
         for (const auto& seg : x.segments)
             s += fmt::format(" [{} {} {} {}]", seg[0], seg[1], seg[2], seg[3]);
         s += "\n";

@@ -82,7 +82,9 @@ TEST(Keywords, OptionsAndAliases) {
     EXPECT_EQ(m.materials[2].cmo, 1); // "1.0": an integral real is accepted
     EXPECT_EQ(m.materials[2].con1, 7);
     EXPECT_EQ(m.hourglasses.at(0).id, 8);
-    EXPECT_EQ(m.nodeSets.size(), 2u);
+    ASSERT_EQ(m.nodeSets.size(), 2u);
+    EXPECT_EQ(m.nodeSets[0].title, "ends"); // the _TITLE line names the set
+    EXPECT_EQ(m.nodeSets[1].title, "");
     EXPECT_EQ(m.curves.at(0).id, 41);
 }
 
@@ -101,7 +103,7 @@ TEST(Keywords, HourglassDefaults) {
 }
 
 TEST(Keywords, Sets) {
-    const auto m = read("*SET_SEGMENT\n31\n1,2,3\n1,2,3,3\n*SET_PART\n21\n2\n");
+    const auto m = read("*SET_SEGMENT_TITLE\ncavity A\n31\n1,2,3\n1,2,3,3\n*SET_PART\n21\n2\n");
     EXPECT_EQ(m.nodeSets[0].nodes, (std::vector<int>{1, 2, 3, 4}));
     EXPECT_EQ(m.partSets[0].parts, (std::vector<int>{1, 2}));
     EXPECT_EQ(m.partSets[1].id, 21);
@@ -109,6 +111,7 @@ TEST(Keywords, Sets) {
     // A triangle: blank N4 is N3, as is an explicit N4 = N3.
     EXPECT_EQ(m.segmentSets[1].segments[0], (std::array<int, 4>{1, 2, 3, 3}));
     EXPECT_EQ(m.segmentSets[1].segments[1], (std::array<int, 4>{1, 2, 3, 3}));
+    EXPECT_EQ(m.segmentSets[1].title, "cavity A");
 }
 
 TEST(Keywords, GeneratedSets) {

@@ -52,7 +52,7 @@ TEST(ContactErrors, MissingSegmentSet) {
 TEST(ContactErrors, SegmentWithUnknownNode) {
     expectError(
         [](TestMesh& m) {
-            m.model.segmentSets.push_back({4, {{1, 2, 3, 99}}});
+            m.model.segmentSets.push_back({4, {{1, 2, 3, 99}}, {}});
             m.model.contacts[0].a = {ContactSurface::Type::SegmentSet, 4};
         },
         "id 7: SURFA segment set 4: node 99 does not exist");
@@ -61,7 +61,7 @@ TEST(ContactErrors, SegmentWithUnknownNode) {
 TEST(ContactErrors, SegmentThatIsNotAFace) {
     expectError(
         [](TestMesh& m) {
-            m.model.segmentSets.push_back({4, {{1, 2, 7, 8}}}); // a diagonal plane of the cube
+            m.model.segmentSets.push_back({4, {{1, 2, 7, 8}}, {}}); // a diagonal plane of the cube
             m.model.contacts[0].a = {ContactSurface::Type::SegmentSet, 4};
         },
         "id 7: SURFA segment set 4: segment 1 2 7 8 is not a face of a solid element");
@@ -110,7 +110,7 @@ TEST(ContactErrors, PartSetAndSegmentSetSurfacesWork) {
     TestMesh m = twoBlocks();
     m.model.partSets.push_back({3, {1}});
     // B's top face (node ids 5 6 8 7 at (0,0,1) (1,0,1) (1,1,1) (0,1,1)) as a segment set.
-    m.model.segmentSets.push_back({4, {{5, 6, 8, 7}}});
+    m.model.segmentSets.push_back({4, {{5, 6, 8, 7}}, {}});
     m.model.contacts[0].a = {ContactSurface::Type::PartSet, 3};
     m.model.contacts[0].b = {ContactSurface::Type::SegmentSet, 4};
     ContactSet set(m.model, m.view(), 0.1);

@@ -35,7 +35,7 @@ Model flyingBlock(const Vec3& v, double endTime) {
     spec.divisions = {2, 2, 2};
     const BlockMesh mesh(spec);
     Model m = makeElasticBlockModel(mesh, 7850.0, 2.1e11, 0.3, 1, endTime);
-    NodeSet all{1, {}};
+    NodeSet all{1, {}, {}};
     for (const auto& n : mesh.nodes()) all.nodes.push_back(n.id);
     m.nodeSets.push_back(all);
     InitialVelocity iv;
