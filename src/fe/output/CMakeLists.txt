@@ -2,13 +2,13 @@
 # the model check behind `koppla fe check` (element quality, critical step, mass). Needs only the
 # header types of fe/Model.hpp and fe/Solver.hpp, not the solver itself.
 koppla_add_library(fe_output
-  SOURCES ElementQuality.cpp ModelCheck.cpp HistoryWriters.cpp VtuWriter.cpp RunSummary.cpp
+  SOURCES ElementQuality.cpp ModelCheck.cpp SegmentArea.cpp HistoryWriters.cpp VtuWriter.cpp RunSummary.cpp
   DEPENDS koppla::core
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
 
 if(KOPPLA_BUILD_TESTS)
   koppla_add_test(koppla_fe_output_tests
-    SOURCES tests/ElementQualityTest.cpp tests/ModelCheckTest.cpp tests/HistoryWritersTest.cpp
+    SOURCES tests/ElementQualityTest.cpp tests/ModelCheckTest.cpp tests/SegmentAreaTest.cpp tests/HistoryWritersTest.cpp
       tests/VtuWriterTest.cpp tests/RunSummaryTest.cpp
     DEPENDS koppla::fe_output koppla_test_support pugixml::pugixml nlohmann_json::nlohmann_json)
 endif()

@@ -129,6 +129,7 @@ ModelReport checkModel(const Model& model, std::size_t criticalCount) {
         r.criticalStep = r.critical.front().step;
         r.timeStep = r.tssfac * r.criticalStep;
     }
+    r.segmentSets = segmentSetReports(model);
     return r;
 }
 

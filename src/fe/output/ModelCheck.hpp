@@ -1,9 +1,11 @@
 #pragma once
 // What `koppla fe check` reports about a model before any run (docs/theory/fe-output.md §2):
 // counts, parts with their section and material, the critical time step and the elements that
-// set it, element quality and mass properties. Computed from fe::Model alone.
+// set it, element quality, mass properties and the segment sets' areas. Computed from fe::Model
+// alone.
 
 #include "fe/Model.hpp"
+#include "fe/output/SegmentArea.hpp"
 
 #include <cstddef>
 #include <string>
@@ -53,8 +55,9 @@ struct ModelReport {
     double criticalStep = 0.0; // s, min L / c over deformable elements (0 when there are none)
     double timeStep = 0.0;     // s, TSSFAC * criticalStep: the first step of a run
     QualityReport quality;
-    double totalMass = 0.0; // kg
-    Vec3 centre{};          // m
+    double totalMass = 0.0;                    // kg
+    Vec3 centre{};                             // m
+    std::vector<SegmentSetReport> segmentSets; // in the model's order
 };
 
 constexpr double kHighAspectRatio = 5.0;

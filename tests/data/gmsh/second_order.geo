@@ -1,0 +1,9 @@
+// A box of 10-node tetrahedra (Mesh.ElementOrder = 2).
+Mesh.ElementOrder = 2;
+Mesh.MeshSizeMax = 0.5;
+Point(1) = {0, 0, 0};
+Point(2) = {1, 0, 0};
+Line(1) = {1, 2};
+s[] = Extrude {0, 1, 0} { Curve{1}; };
+v[] = Extrude {0, 0, 1} { Surface{s[1]}; };
+Physical Volume("quadratic", 1) = {v[1]};
