@@ -5,9 +5,12 @@
 #include "core/Error.hpp"
 #include "core/TextFile.hpp"
 #include "dyna/DeckReader.hpp"
+#include "dyna/DeckWriter.hpp"
 #include "fe/Solver.hpp"
 #include "fe/output/ModelCheck.hpp"
 #include "fe/output/RunDriver.hpp"
+#include "gmsh/GmshReader.hpp"
+#include "gmsh/MeshConverter.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -116,7 +119,6 @@ void runCommand(const FeOptions& o) {
         fmt::print("skipped     {}\n", fmt::join(s.unknownKeywords, ", "));
 }
 
-
 const char* kindName(bool rigid) {
     return rigid ? "rigid" : "elastic";
 }
@@ -158,7 +160,8 @@ int checkCommand(const FeOptions& o) {
                        "deformable elements: sqrt(beta m* / k) of the stiffest pair)\n",
                        step, r.tssfac);
         else if (limit == "dtinit")
-            fmt::print("time step   {:.6g} s = DTINIT (no deformable elements, no contact)\n", step);
+            fmt::print("time step   {:.6g} s = DTINIT (no deformable elements, no contact)\n",
+                       step);
         else
             fmt::print("time step   nothing limits it (no deformable elements, no contact): "
                        "set DTINIT, or couple the model to a system step (koppla cosim)\n");
@@ -192,6 +195,17 @@ int checkCommand(const FeOptions& o) {
             fmt::print("            element {} at {}\n", id, *where);
     fmt::print("mass        {:.6g} kg, centre ({:.6g}, {:.6g}, {:.6g}) m\n", r.totalMass,
                r.centre[0], r.centre[1], r.centre[2]);
+    if (!r.segmentSets.empty()) {
+        fmt::print(
+            "segment sets (area, and sum n dA: the areas projected on the yz, zx, xy planes, "
+            "signed by the segments' normals)\n  {:>8} {:<20} {:>9} {:>12} {:>12} {:>12} "
+            "{:>12}\n",
+            "id", "title", "segments", "area m2", "x m2", "y m2", "z m2");
+        for (const auto& g : r.segmentSets)
+            fmt::print("  {:>8} {:<20} {:>9} {:>12.6g} {:>12.6g} {:>12.6g} {:>12.6g}\n", g.id,
+                       g.title.substr(0, 20), g.segments, g.area, g.areaVector[0], g.areaVector[1],
+                       g.areaVector[2]);
+    }
     const auto unknown = unknownKeywords(deck);
     if (!unknown.empty()) fmt::print("skipped     {}\n", fmt::join(unknown, ", "));
     if (q.inverted > 0) fmt::print("check FAILED: {} inverted element(s)\n", q.inverted);
@@ -240,12 +254,90 @@ int checkCommand(const FeOptions& o) {
                         {"poor_scaled_jacobian_count", q.poorJacobian},
                         {"inverted_count", q.inverted},
                         {"inverted_elements", q.invertedElements}};
+        j["segment_sets"] = nlohmann::json::array();
+        for (const auto& g : r.segmentSets)
+            j["segment_sets"].push_back({{"id", g.id},
+                                         {"title", g.title},
+                                         {"segments", g.segments},
+                                         {"area_m2", g.area},
+                                         {"area_vector_m2", g.areaVector}});
         j["total_mass_kg"] = r.totalMass;
         j["centre_m"] = r.centre;
         j["unknown_keywords"] = unknown;
         writeTextFile(o.json, j.dump(2) + "\n");
     }
     return q.inverted > 0 ? 1 : 0;
+}
+
+struct MeshOptions {
+    std::string input;
+    std::string output;
+    std::vector<std::string> sets;
+    std::optional<double> sizeFactor;
+    std::string json;
+    bool quiet = false;
+};
+
+void meshCommand(const MeshOptions& o) {
+    gmsh::ReadOptions ro;
+    for (const auto& s : o.sets) ro.parameters.push_back(gmsh::parseParameter(s));
+    ro.sizeFactor = o.sizeFactor;
+    const gmsh::GmshMesh mesh = gmsh::readGmsh(o.input, ro);
+    const Logger log = stderrLogger(false);
+    for (const auto& w : mesh.warnings) log.warning(fmt::format("{}: Gmsh: {}", o.input, w));
+    const gmsh::Conversion c = gmsh::convertMesh(mesh);
+    dyna::WriteOptions wo;
+    wo.comments = c.comments;
+    dyna::writeDeck(c.model, o.output, wo);
+    const gmsh::MeshSummary& s = c.summary;
+    if (!o.quiet) {
+        fmt::print("input       {}\n", o.input);
+        fmt::print("deck        {}: {} nodes, {} elements ({} hexahedra, {} tetrahedra)\n",
+                   o.output, s.nodes, s.hexes + s.tets, s.hexes, s.tets);
+        fmt::print("parts (SECID = MID = PID: the including deck defines them)\n  {:>8} {:<24} "
+                   "{:>9} {:>9}\n",
+                   "id", "title", "hexes", "tets");
+        for (const auto& p : s.parts)
+            fmt::print("  {:>8} {:<24} {:>9} {:>9}\n", p.id, p.name, p.hexes, p.tets);
+        if (!s.segmentSets.empty()) {
+            fmt::print("segment sets (normals out of the volume; a node set of the same id)\n"
+                       "  {:>8} {:<24} {:>9} {:>9}\n",
+                       "id", "title", "segments", "nodes");
+            for (const auto& g : s.segmentSets)
+                fmt::print("  {:>8} {:<24} {:>9} {:>9}\n", g.id, g.name, g.segments, g.nodes);
+        }
+        bool header = false;
+        for (const auto& g : s.nodeSets) {
+            if (g.dim == 2) continue;
+            if (!header)
+                fmt::print("node sets\n  {:>8} {:<24} {:>9} {:>9}\n", "id", "title", "dim",
+                           "nodes");
+            header = true;
+            fmt::print("  {:>8} {:<24} {:>9} {:>9}\n", g.id, g.name, g.dim, g.nodes);
+        }
+    }
+    if (!o.json.empty()) {
+        nlohmann::json j;
+        j["input"] = o.input;
+        j["deck"] = o.output;
+        j["nodes"] = s.nodes;
+        j["elements"] = {
+            {"hexahedra", s.hexes}, {"tetrahedra", s.tets}, {"total", s.hexes + s.tets}};
+        j["parts"] = nlohmann::json::array();
+        for (const auto& p : s.parts)
+            j["parts"].push_back(
+                {{"id", p.id}, {"title", p.name}, {"hexahedra", p.hexes}, {"tetrahedra", p.tets}});
+        j["segment_sets"] = nlohmann::json::array();
+        for (const auto& g : s.segmentSets)
+            j["segment_sets"].push_back(
+                {{"id", g.id}, {"title", g.name}, {"segments", g.segments}, {"nodes", g.nodes}});
+        j["node_sets"] = nlohmann::json::array();
+        for (const auto& g : s.nodeSets)
+            j["node_sets"].push_back(
+                {{"id", g.id}, {"title", g.name}, {"dim", g.dim}, {"nodes", g.nodes}});
+        j["gmsh_warnings"] = mesh.warnings;
+        writeTextFile(o.json, j.dump(2) + "\n");
+    }
 }
 
 } // namespace
@@ -277,6 +369,22 @@ void addFeCommands(CLI::App& app, int& exitCode) {
     check->add_flag("--strict", o->strict, "Unknown keywords are errors");
     check->add_flag("-v,--verbose", o->verbose, "Also print informational messages");
     check->callback([o, &exitCode] { exitCode = checkCommand(*o); });
+
+    auto m = std::make_shared<MeshOptions>();
+    auto* mesh = fe->add_subcommand(
+        "mesh", "Convert a Gmsh model (.geo, meshed in 3D, or .msh) to an LS-DYNA mesh deck: "
+                "physical volumes -> parts, surfaces -> segment and node sets, curves and points "
+                "-> node sets (docs/gmsh.md)");
+    mesh->add_option("input", m->input, "Gmsh model (.geo or .msh)")->required();
+    mesh->add_option("-o,--output", m->output, "The mesh deck to write (.k)")->required();
+    mesh->add_option("--set", m->sets,
+                     "NAME=VALUE: a number the .geo defines with DefineConstant[ NAME = {value, "
+                     "Name \"Parameters/NAME\"} ] (repeatable)")
+        ->allow_extra_args(false);
+    mesh->add_option("--size-factor", m->sizeFactor, "Mesh.MeshSizeFactor for a .geo (> 0)");
+    mesh->add_option("--json", m->json, "Also write the summary as JSON to this file");
+    mesh->add_flag("-q,--quiet", m->quiet, "Print nothing but errors");
+    mesh->callback([m] { meshCommand(*m); });
 }
 
 } // namespace koppla::app

@@ -95,8 +95,9 @@ class Converter {
         for (const auto& g : _mesh.groups)
             if (g.dim < 2) addNodeSet(g);
         addNodes();
-        std::sort(_out.model.nodeSets.begin(), _out.model.nodeSets.end(),
-                  [](const auto& a, const auto& b) { return a.id < b.id; });
+        const auto byId = [](const auto& a, const auto& b) { return a.id < b.id; };
+        std::sort(_out.model.nodeSets.begin(), _out.model.nodeSets.end(), byId);
+        std::sort(_out.summary.nodeSets.begin(), _out.summary.nodeSets.end(), byId);
         return std::move(_out);
     }
 
@@ -249,8 +250,7 @@ class Converter {
                     describe(*_solidGroup.at(std::size_t(_out.model.solids[u[1].solid].id))));
             }
             throw Error(fmt::format("{}: {} (surface {}): face element {} (nodes {}): {}",
-                                    where(_mesh), describe(g), b.entity, tag, nodeList(face),
-                                    why));
+                                    where(_mesh), describe(g), b.entity, tag, nodeList(face), why));
         }
         const std::vector<std::size_t> out = outwardFace(it->second.front());
         const std::size_t k = face.size();

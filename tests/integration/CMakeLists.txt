@@ -237,6 +237,49 @@ add_test(NAME cli.fe.run.impact.theory COMMAND ${fe_outputs} impact fe_impact
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli.fe.run.impact.theory PROPERTIES FIXTURES_REQUIRED fe_impact)
 
+# koppla fe mesh on the Gmsh models of tests/data/gmsh (docs/gmsh.md): box.geo (0.1 x 0.05 x
+# 0.02 m, 5 x 4 x 2 hexahedra) converted, included by a deck with steel, checked (mass 0.785 kg,
+# the sets' areas and area vectors: fe_outputs.py meshjson); --set; the revolved annular quarter
+# (hexahedra only); a hexahedral and a tetrahedral part; every bad input.
+set(KOPPLA_GMSH_DATA ${PROJECT_SOURCE_DIR}/tests/data/gmsh)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fe_mesh_box_main.k
+  "*KEYWORD\n*INCLUDE\nfe_mesh_box.k\n*SECTION_SOLID\n1,1\n*MAT_ELASTIC\n1,7850,2.1e11,0.3\n*END\n")
+koppla_cli_test(fe.mesh.box 0 CMD fe mesh ${KOPPLA_GMSH_DATA}/box.geo -o fe_mesh_box.k --json fe_mesh_box.json
+  OUT_REGEX "deck +fe_mesh_box.k: 90 nodes, 40 elements \\(40 hexahedra, 0 tetrahedra\\)\n.*\n +1 block +40 +0\n.*\n +11 skin +76 +78\n +12 x = Lx +8 +15\n +13 bottom +20 +30\nnode sets\n.*\n +21 z axis edge +1 +3\n +31 origin +0 +1\n$")
+set_tests_properties(cli.fe.mesh.box PROPERTIES FIXTURES_SETUP fe_mesh_box)
+koppla_cli_test(fe.mesh.box.check 0 CMD fe check fe_mesh_box_main.k --json fe_mesh_box_check.json
+  OUT_REGEX "mass        0\\.785 kg.*\n +11 skin +76 +0\\.016 .*\n +12 x = Lx +8 +0\\.001 +0\\.001 +-?0 +-?0\n")
+set_tests_properties(cli.fe.mesh.box.check PROPERTIES FIXTURES_REQUIRED fe_mesh_box
+  FIXTURES_SETUP fe_mesh_box_check)
+add_test(NAME cli.fe.mesh.box.json
+  COMMAND ${fe_outputs} meshjson fe_mesh_box.json fe_mesh_box_check.json
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.fe.mesh.box.json PROPERTIES FIXTURES_REQUIRED "fe_mesh_box;fe_mesh_box_check")
+koppla_cli_test(fe.mesh.set 0 CMD fe mesh ${KOPPLA_GMSH_DATA}/box.geo -o fe_mesh_set.k --set nx=2 --set Lx=0.2
+  OUT_REGEX "45 nodes, 16 elements")
+koppla_cli_test(fe.mesh.annulus 0 CMD fe mesh ${KOPPLA_GMSH_DATA}/annulus_quarter.geo -o fe_mesh_annulus.k
+  OUT_REGEX "455 nodes, 288 elements \\(288 hexahedra, 0 tetrahedra\\)")
+koppla_cli_test(fe.mesh.mixed 0 CMD fe mesh ${KOPPLA_GMSH_DATA}/mixed.geo -o fe_mesh_mixed.k
+  OUT_REGEX "\n +1 hex box +27 +0\n +2 tet box +0 +[1-9][0-9]+\n")
+koppla_cli_test(fe.mesh.bad.no_volume_group 2 CMD fe mesh ${KOPPLA_GMSH_DATA}/no_volume_group.geo -o bad.k
+  ERR_REGEX "no_volume_group.geo: no 3D physical group")
+koppla_cli_test(fe.mesh.bad.unknown_parameter 2 CMD fe mesh ${KOPPLA_GMSH_DATA}/box.geo -o bad.k --set Lq=1
+  ERR_REGEX "box.geo: --set Lq: the .geo defines no parameter Lq .*it defines Lx, Ly, Lz, nx\n$")
+koppla_cli_test(fe.mesh.bad.set_syntax 2 CMD fe mesh ${KOPPLA_GMSH_DATA}/box.geo -o bad.k --set Lx
+  ERR_REGEX "--set 'Lx': expected NAME=VALUE")
+koppla_cli_test(fe.mesh.bad.prisms 2 CMD fe mesh ${KOPPLA_GMSH_DATA}/prisms.geo -o bad.k
+  ERR_REGEX "prisms.geo: unsupported element type Prism 6 \\(Gmsh type 6\\) in physical volume 'wedge' \\(tag 7\\)")
+koppla_cli_test(fe.mesh.bad.second_order 2 CMD fe mesh ${KOPPLA_GMSH_DATA}/second_order.geo -o bad.k
+  ERR_REGEX "second_order.geo: unsupported element type Tetrahedron 10 \\(Gmsh type 11\\).*Mesh.ElementOrder = 1")
+koppla_cli_test(fe.mesh.bad.inverted 2 CMD fe mesh ${KOPPLA_GMSH_DATA}/inverted.msh -o bad.k
+  ERR_REGEX "inverted.msh: element 1 \\(Hexahedron 8, nodes 5 6 7 8 1 2 3 4\\) in physical volume 'flipped' \\(tag 1\\) \\(volume 1\\) is inverted")
+koppla_cli_test(fe.mesh.bad.not_a_mesh 2 CMD fe mesh ${KOPPLA_GMSH_DATA}/not_a_mesh.msh -o bad.k
+  ERR_REGEX "not_a_mesh.msh: Gmsh could not read the .msh file: ")
+koppla_cli_test(fe.mesh.bad.syntax_error 2 CMD fe mesh ${KOPPLA_GMSH_DATA}/syntax_error.geo -o bad.k
+  ERR_REGEX "syntax_error.geo: Gmsh could not read the .geo file: .*syntax error")
+koppla_cli_test(fe.mesh.bad.missing_file 2 CMD fe mesh ${KOPPLA_GMSH_DATA}/no_such_model.geo -o bad.k
+  ERR_REGEX "no_such_model.geo: no such file")
+
 # The co-simulation on the command line (docs/theory/cosim.md): the generator, koppla's check of
 # the FMU (no server: the initialization fails naming host and port), a whole coupled run in the
 # folder form (a copy of the piston case: the FMU is generated beside the model), bad input.

@@ -6,6 +6,7 @@
   fe_outputs.py wave DIR                              tests/data/fe/wave_bar.k against 1D theory
   fe_outputs.py impact DIR                            tests/data/fe/impact.k against 1D theory
   fe_outputs.py checkjson FILE                        `fe check --json` of tests/data/fe/bar_check.k
+  fe_outputs.py meshjson MESH.json CHECK.json         `fe mesh --json` and `fe check --json` of box.geo
   fe_outputs.py kept DIR                              after a failed run: the files stay readable
   fe_outputs.py same DIR1 DIR2                        two `--reproducible` runs: identical CSVs
 
@@ -258,6 +259,31 @@ def check_json(path):
         fail(f"{path}: counts {j['elements']}, {j['nodes']} nodes")
 
 
+def mesh_json(mesh_path, check_path):
+    # tests/data/gmsh/box.geo: 0.1 x 0.05 x 0.02 m, 5 x 4 x 2 hexahedra, 90 nodes; steel in
+    # fe_mesh_box_main.k: mass 7850 x 1e-4 = 0.785 kg. Set 11 the closed skin (sum n dA = 0),
+    # 12 the face x = 0.1 (area 0.001 along +x), 13 the bottom z = 0 (0.005 along -z).
+    m = json.load(open(mesh_path))
+    if m["nodes"] != 90 or m["elements"] != {"hexahedra": 40, "tetrahedra": 0, "total": 40}:
+        fail(f"{mesh_path}: counts {m['nodes']} nodes, {m['elements']}")
+    if [(p["id"], p["title"], p["hexahedra"]) for p in m["parts"]] != [(1, "block", 40)]:
+        fail(f"{mesh_path}: parts {m['parts']}")
+    sets = {s["id"]: (s["title"], s["segments"], s["nodes"]) for s in m["segment_sets"]}
+    if sets != {11: ("skin", 76, 78), 12: ("x = Lx", 8, 15), 13: ("bottom", 20, 30)}:
+        fail(f"{mesh_path}: segment sets {sets}")
+    if sorted((s["id"], s["dim"], s["nodes"]) for s in m["node_sets"] if s["dim"] < 2) != [(21, 1, 3), (31, 0, 1)]:
+        fail(f"{mesh_path}: node sets {m['node_sets']}")
+    c = json.load(open(check_path))
+    if abs(c["parts"][0]["mass_kg"] - 0.785) > 1e-12:
+        fail(f"{check_path}: mass {c['parts'][0]['mass_kg']} kg, expected 0.785")
+    expected = {11: (0.016, [0, 0, 0]), 12: (0.001, [0.001, 0, 0]), 13: (0.005, [0, 0, -0.005])}
+    for s in c["segment_sets"]:
+        area, vector = expected[s["id"]]
+        if abs(s["area_m2"] - area) > 1e-12 or any(abs(a - b) > 1e-12 for a, b in zip(s["area_vector_m2"], vector)):
+            fail(f"{check_path}: segment set {s['id']}: {s['area_m2']} m2, {s['area_vector_m2']}; expected {area}, {vector}")
+    print("fe mesh and fe check of box.geo agree with the closed forms")
+
+
 def kept(d):
     summary = json.load(open(os.path.join(d, "summary.json")))
     if summary["status"] != "instability":
@@ -289,4 +315,4 @@ def same(d1, d2):
 if __name__ == "__main__":
     cmd, args = sys.argv[1], sys.argv[2:]
     {"counts": counts, "vtu": vtu, "wave": wave, "impact": impact, "kept": kept,
-     "checkjson": check_json, "same": same}[cmd](*args)
+     "checkjson": check_json, "meshjson": mesh_json, "same": same}[cmd](*args)

@@ -155,7 +155,8 @@ TEST(GmshFile, UnknownParameter) {
 // Its nodes lie on the circles, so the mesh is the polygon of m chords of dtheta = pi / 24: the
 // volume is h m (ro^2 - ri^2) sin(dtheta) / 2, within 1 - sin(dtheta) / dtheta = 2.9e-3 of the
 // circle's pi/4 (ro^2 - ri^2) h, and the outer area m 2 ro sin(dtheta / 2) h, within
-// 1 - sin(dtheta/2) / (dtheta/2) = 7.1e-4 of ro h pi / 2. The chords' area vectors add up exactly to the arcs': (ro h, ro h, 0).
+// 1 - sin(dtheta/2) / (dtheta/2) = 7.1e-4 of ro h pi / 2. The chords' area vectors add up
+// exactly to the arcs': (ro h, ro h, 0).
 TEST(GmshFile, RevolvedAnnulusIsAllHexahedra) {
     const Converted c = convert(data("annulus_quarter.geo"));
     const double ri = 0.01, ro = 0.02, h = 0.03, m = 12, dt = std::numbers::pi / 2 / m;
