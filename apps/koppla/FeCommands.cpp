@@ -343,7 +343,8 @@ void meshCommand(const MeshOptions& o) {
 } // namespace
 
 void addFeCommands(CLI::App& app, int& exitCode) {
-    auto* fe = app.add_subcommand("fe", "Explicit finite-element runs of LS-DYNA keyword decks");
+    auto* fe = app.add_subcommand(
+        "fe", "Explicit finite-element runs of LS-DYNA keyword decks, and Gmsh meshes as decks");
     fe->require_subcommand(1);
     auto o = std::make_shared<FeOptions>();
 
@@ -362,8 +363,8 @@ void addFeCommands(CLI::App& app, int& exitCode) {
     run->add_flag("-v,--verbose", o->verbose, "Also print informational messages");
     run->callback([o] { runCommand(*o); });
 
-    auto* check = fe->add_subcommand(
-        "check", "Model statistics, critical time step, element quality and mass of a deck");
+    auto* check = fe->add_subcommand("check", "Model statistics, critical time step, element "
+                                              "quality, mass and segment set areas of a deck");
     check->add_option("deck", o->deck, "LS-DYNA keyword deck (.k)")->required();
     check->add_option("--json", o->json, "Also write the report as JSON to this file");
     check->add_flag("--strict", o->strict, "Unknown keywords are errors");

@@ -211,6 +211,18 @@ TEST(GmshFile, MixedHexAndTetParts) {
     EXPECT_EQ(hexNodes, 64u);
 }
 
+TEST(GmshFile, SizeFactor) {
+    // Mesh.MeshSizeFactor 2 doubles the tetrahedral box's element size a / 3: fewer elements.
+    const MeshSummary fine = convertMesh(readGmsh(data("mixed.geo"))).summary;
+    ReadOptions o;
+    o.sizeFactor = 2.0;
+    const MeshSummary coarse = convertMesh(readGmsh(data("mixed.geo"), o)).summary;
+    EXPECT_EQ(coarse.hexes, 27u); // the layers do not depend on sizes
+    EXPECT_LT(2 * coarse.tets, fine.tets);
+    o.sizeFactor = 0.0;
+    EXPECT_TRUE(contains(errorOf(data("mixed.geo"), o), {"--size-factor: expected a positive"}));
+}
+
 TEST(GmshFile, NoVolumeGroup) {
     EXPECT_TRUE(contains(errorOf(data("no_volume_group.geo")),
                          {"no_volume_group.geo: no 3D physical group"}));
