@@ -478,7 +478,34 @@ void Solver::Impl::buildContact() {
     cm.initialPositions = x0;
     cm.nodeIds = nodeIds;
     contact = std::make_unique<ContactSet>(model, cm, model.control.slsfac, options.logger);
-    if (contact->empty()) contact.reset();
+    if (contact->empty()) {
+        contact.reset();
+        return;
+    }
+    // A rigid body's node does not move with its own lumped mass but with the body: the contact's
+    // masses (its springs' stability limit, the VDC damper, the rigid model's step) take the
+    // body's mass shared by its contact nodes, M / N (a flat face hitting with all N nodes then
+    // has exactly the body's spring-mass frequency and VDC of its critical damping; fewer nodes
+    // in contact see a heavier, safer share), and a still body (fixed in all six degrees of
+    // freedom) an infinite one. Built twice: the surfaces tell which nodes are in contact.
+    if (bodies.empty()) return;
+    std::vector<int> contactCount(bodies.size(), 0);
+    for (int n : contact->nodes())
+        if (nodeBody[std::size_t(n)] >= 0) ++contactCount[std::size_t(nodeBody[std::size_t(n)])];
+    std::vector<double> contactMass = mass;
+    bool changed = false;
+    for (int n : contact->nodes()) {
+        const int b = nodeBody[std::size_t(n)];
+        if (b < 0) continue;
+        const RigidBody& body = bodies[std::size_t(b)];
+        contactMass[std::size_t(n)] = (body.fixedT == 7u && body.fixedR == 7u)
+                                          ? 1e30
+                                          : body.mass / double(contactCount[std::size_t(b)]);
+        changed = true;
+    }
+    if (!changed) return;
+    cm.nodeMasses = contactMass;
+    contact = std::make_unique<ContactSet>(model, cm, model.control.slsfac, options.logger);
 }
 
 } // namespace koppla::fe
