@@ -190,10 +190,12 @@ TEST(FeRigidBody, RigidPartDrivesAnElasticBar) {
 
 // Two rigid cubes (one hex each) meeting face to face through a penalty contact with VDC damping.
 // Nothing but the contact springs limits the step, which must be TSSFAC sqrt(beta m* / k)
-// (PenaltyLaw.hpp: k = SLSFAC K A^2 / V for a face, m* of two corner nodes of mass m / 8, beta =
-// 1/4), the largest step at which no pair's stiffness is cut. The body then sees 8 pairs (4 nodes
-// of each cube on the other's face) of stiffness k and damping c = VDC/100 2 m_n sqrt(2 k / m_n),
-// a linear spring-dashpot of damping ratio zeta = 8 c / (2 sqrt(8 k 8 m_n)), whose rebound with
+// (PenaltyLaw.hpp: k = SLSFAC K A^2 / V for a face, beta = 1/4, m* the reduced mass of a contact
+// node of the moving cube, its body's mass shared by its 8 contact nodes m_n = m / 8, and the fixed
+// wall's, infinite: m* = m_n), the largest step at which no pair's stiffness is cut. The body then
+// sees 8 pairs (4 nodes of each cube on the other's face) of stiffness k and damping
+// c = VDC/100 2 m_n sqrt(k / m_n), a linear spring-dashpot of damping ratio
+// zeta = 8 c / (2 sqrt(8 k 8 m_n)) = VDC/100 (VDC is the body's share of critical), whose rebound with
 // a force that never pulls is e = exp(-zeta / sqrt(1 - zeta^2) (pi - atan(2 zeta sqrt(1 - zeta^2)
 // / (1 - 2 zeta^2)))) (Schwager & Poeschel, Phys. Rev. E 75, 2007, zeta < 1/sqrt 2).
 double cubeRebound(double vdc, int refine, double* step = nullptr, StepLimit* limit = nullptr) {
@@ -239,22 +241,24 @@ TEST(FeRigidBody, RigidContactSetsTheStep) {
     const double e = cubeRebound(0.0, 1, &step, &limit);
     EXPECT_EQ(limit, StepLimit::Contact);
     const double a = 0.01, K = kE / (3.0 * (1.0 - 2.0 * 0.3)), k = 0.1 * K * a * a * a * a / (a * a * a);
-    const double mNode = kRho * a * a * a / 8.0, mStar = 0.5 * mNode;
+    const double mNode = kRho * a * a * a / 8.0, mStar = mNode; // the wall is fixed: infinite mass
     EXPECT_REL_NEAR(step, 0.9 * std::sqrt(0.25 * mStar / k), 1e-12);
     EXPECT_REL_NEAR(e, 1.0, 0.01); // undamped: elastic (the springs are not cut)
 }
 
-// With damping the stability step resolves the impact in ~10 cycles only: e = 0.393 at VDC 40
-// (docs/theory/contact.md, "Rigid models"); smaller steps converge, at first order, on the closed
-// form (32 times smaller: 1.2 % above it).
+// With damping the stability step resolves the impact in ~10 cycles only (docs/theory/fe.md, "Time
+// step"); smaller steps converge, at first order, on the closed form.
 TEST(FeRigidBody, RigidContactReboundConvergesOnTheSpringDashpot) {
     const double a = 0.01, K = kE / (3.0 * (1.0 - 2.0 * 0.3)), k = 0.1 * K * a;
     const double mNode = kRho * a * a * a / 8.0, vdc = 40.0;
-    const double c = vdc / 100.0 * 2.0 * mNode * std::sqrt(2.0 * k / mNode);
+    const double c = vdc / 100.0 * 2.0 * mNode * std::sqrt(k / mNode);
     const double zeta = 8.0 * c / (2.0 * std::sqrt(8.0 * k * 8.0 * mNode));
+    EXPECT_REL_NEAR(zeta, vdc / 100.0, 1e-12);
     const double r = std::sqrt(1.0 - zeta * zeta);
     const double e = std::exp(-zeta / r * (std::acos(-1.0) - std::atan(2.0 * zeta * r / (1.0 - 2.0 * zeta * zeta))));
-    const double e32 = cubeRebound(vdc, 32), e8 = cubeRebound(vdc, 8);
+    const double e1 = cubeRebound(vdc, 1), e32 = cubeRebound(vdc, 32), e8 = cubeRebound(vdc, 8);
+    std::printf("rebound at VDC %g: closed form %.4f, step/1 %.4f, /8 %.4f, /32 %.4f\n", vdc, e, e1,
+                e8, e32);
     EXPECT_REL_NEAR(e32, e, 0.02);
     EXPECT_LT(std::fabs(e32 - e), 0.7 * std::fabs(e8 - e)); // converging
 }
