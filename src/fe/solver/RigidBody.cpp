@@ -142,7 +142,50 @@ void RigidBody::advanceVelocity(double dtn) {
     if (given) H = mul(I, omega); // reactions of the constraints change H
 }
 
-void RigidBody::advancePosition(double dt, std::vector<double>& x, std::vector<double>& v) {
+namespace {
+// x = centre + offset, v = velocity + omega x offset for the nodes at `slots` of `nodes`.
+template <class Slots>
+void placeNodes(const RigidBody& b, const Slots& slots, std::vector<double>& x, std::vector<double>& v) {
+    const double* o = b.offsets.data();
+    const bool turning = b.omega != Vec3{0.0, 0.0, 0.0};
+    for (const std::size_t i : slots) {
+        const std::size_t n = 3 * std::size_t(b.nodes[i]);
+        const Vec3 r = {o[3 * i], o[3 * i + 1], o[3 * i + 2]};
+        const Vec3 wr = turning ? cross(b.omega, r) : Vec3{0.0, 0.0, 0.0};
+        for (std::size_t c = 0; c < 3; ++c) {
+            x[n + c] = b.centre[c] + r[c];
+            v[n + c] = b.velocity[c] + wr[c];
+        }
+    }
+}
+
+struct AllSlots { // 0 .. n-1 without a vector
+    std::size_t n;
+    struct It {
+        std::size_t i;
+        std::size_t operator*() const { return i; }
+        It& operator++() { ++i; return *this; }
+        bool operator!=(const It& o) const { return i != o.i; }
+    };
+    It begin() const { return {0}; }
+    It end() const { return {n}; }
+};
+
+struct SlotList {
+    const std::vector<int>& s;
+    struct It {
+        std::vector<int>::const_iterator p;
+        std::size_t operator*() const { return std::size_t(*p); }
+        It& operator++() { ++p; return *this; }
+        bool operator!=(const It& o) const { return p != o.p; }
+    };
+    It begin() const { return {s.begin()}; }
+    It end() const { return {s.end()}; }
+};
+} // namespace
+
+void RigidBody::advancePosition(double dt, std::vector<double>& x, std::vector<double>& v,
+                                bool everyNode) {
     const bool translating = velocity != Vec3{0.0, 0.0, 0.0};
     const bool turning = omega != Vec3{0.0, 0.0, 0.0};
     // A body at rest whose nodes already hold its position and zero velocity: nothing to write
@@ -171,27 +214,20 @@ void RigidBody::advancePosition(double dt, std::vector<double>& x, std::vector<d
             for (std::size_t c = 0; c < 3; ++c) offsets[3 * i + c] = r[c];
         }
     }
-    const double* o = offsets.data();
-    if (turning) {
-        for (std::size_t i = 0; i < nodes.size(); ++i) {
-            const Vec3 r = {o[3 * i], o[3 * i + 1], o[3 * i + 2]};
-            const Vec3 wr = cross(omega, r);
-            const std::size_t n = 3 * std::size_t(nodes[i]);
-            for (std::size_t c = 0; c < 3; ++c) {
-                x[n + c] = centre[c] + r[c];
-                v[n + c] = velocity[c] + wr[c];
-            }
-        }
-    } else {
-        for (std::size_t i = 0; i < nodes.size(); ++i) {
-            const std::size_t n = 3 * std::size_t(nodes[i]);
-            for (std::size_t c = 0; c < 3; ++c) {
-                x[n + c] = centre[c] + o[3 * i + c];
-                v[n + c] = velocity[c];
-            }
-        }
-    }
     placed = !translating && !turning;
+    if (everyNode || placed) {
+        placeNodes(*this, AllSlots{nodes.size()}, x, v);
+        stale = false;
+    } else {
+        placeNodes(*this, SlotList{loadedSlots}, x, v);
+        stale = true;
+    }
+}
+
+void RigidBody::sync(std::vector<double>& x, std::vector<double>& v) {
+    if (!stale) return;
+    placeNodes(*this, AllSlots{nodes.size()}, x, v);
+    stale = false;
 }
 
 void RigidBody::setVelocityFromNodes(const std::vector<double>& v, const std::vector<double>& nodeMass,

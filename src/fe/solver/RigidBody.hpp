@@ -40,6 +40,8 @@ struct RigidBody {
     // a contact surface, a pressure load or a coupling port): the only ones whose force can be
     // nonzero, so the force is summed and cleared over these (Solver::Impl::markLoadedNodes).
     std::vector<int> loaded;
+    std::vector<int> loadedSlots; // their positions in `nodes` (and offsets)
+    bool stale = false;           // only the loaded nodes hold the last position (sync() the rest)
 
     // Fixed in all six degrees of freedom and not prescribed: it never moves (a housing).
     bool still() const { return fixedT == 7u && fixedR == 7u && prescribed == 0u; }
@@ -49,8 +51,12 @@ struct RigidBody {
     // v^{n+1/2}, omega^{n+1/2} from the force and torque at t^n over dtn (the mean of the two
     // half steps), constraints and prescribed components applied.
     void advanceVelocity(double dtn);
-    // Q^{n+1}, centre^{n+1} over dt (= dt^{n+1/2}); nodal x^{n+1} and v^{n+1/2} written.
-    void advancePosition(double dt, std::vector<double>& x, std::vector<double>& v);
+    // Q^{n+1}, centre^{n+1} over dt (= dt^{n+1/2}); nodal x^{n+1} and v^{n+1/2} written for every
+    // node, or (everyNode false, a moving body) for the loaded ones only: the others are written
+    // by sync() when someone reads them (the solver's positions() and velocities()).
+    void advancePosition(double dt, std::vector<double>& x, std::vector<double>& v,
+                         bool everyNode = true);
+    void sync(std::vector<double>& x, std::vector<double>& v);
     // Sets the body's velocity from nodal velocities (least squares: exact for a rigid field).
     void setVelocityFromNodes(const std::vector<double>& v, const std::vector<double>& nodeMass,
                               const std::vector<double>& x);

@@ -332,7 +332,7 @@ void Solver::step() {
         b.forcePrev = b.force;
         b.torquePrev = b.torque;
         bodyKinetic += b.kineticEnergy(vmean, wmean);
-        b.advancePosition(dtNew, s.x, s.v);
+        b.advancePosition(dtNew, s.x, s.v, false); // the loaded nodes; the rest on demand
     }
 
     // Energies at t^n (mean velocities) and the external work over the cycle; x^{n+1}.
@@ -420,8 +420,14 @@ Energies Solver::energies() const {
 
 const MeshView& Solver::mesh() const { return _impl->view; }
 std::span<const double> Solver::initialPositions() const { return _impl->x0; }
-std::span<const double> Solver::positions() const { return _impl->x; }
-std::span<const double> Solver::velocities() const { return _impl->v; }
+std::span<const double> Solver::positions() const {
+    _impl->syncBodies();
+    return _impl->x;
+}
+std::span<const double> Solver::velocities() const {
+    _impl->syncBodies();
+    return _impl->v;
+}
 std::span<const double> Solver::nodeMasses() const { return _impl->mass; }
 
 void Solver::elementStresses(std::span<double> out) const {
@@ -447,8 +453,13 @@ void Solver::elementStresses(std::span<double> out) const {
     }
 }
 
+void Solver::Impl::syncBodies() {
+    for (RigidBody& b : bodies) b.sync(x, v);
+}
+
 void Solver::Impl::markLoadedNodes() {
     if (bodies.empty()) return;
+    syncBodies(); // nodes that stop being loaded must hold the body's position
     std::vector<std::uint8_t> load(std::size_t(nodeCount), 0);
     for (std::size_t e = 0; e < elementNodes.size(); ++e)
         if (elementGroup[e] >= 0)
@@ -462,8 +473,12 @@ void Solver::Impl::markLoadedNodes() {
         for (int n : p.nodes) load[std::size_t(n)] = 1;
     for (RigidBody& b : bodies) {
         b.loaded.clear();
-        for (int n : b.nodes)
-            if (load[std::size_t(n)]) b.loaded.push_back(n);
+        b.loadedSlots.clear();
+        for (std::size_t i = 0; i < b.nodes.size(); ++i)
+            if (load[std::size_t(b.nodes[i])]) {
+                b.loaded.push_back(b.nodes[i]);
+                b.loadedSlots.push_back(int(i));
+            }
     }
 }
 

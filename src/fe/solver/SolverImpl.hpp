@@ -203,6 +203,7 @@ struct Solver::Impl {
     void buildContact();
     // Each rigid body's loaded nodes (RigidBody::loaded): after the contacts, loads and each port.
     void markLoadedNodes();
+    void syncBodies(); // every rigid body's nodes at its current position (RigidBody::sync)
     int nodeOf(int id, const char* card) const;
     const NodeSet& nodeSet(int id, const char* card) const;
     const SegmentSet& segmentSet(int id, const char* card) const;

@@ -209,8 +209,9 @@ TEST(Impact, RigidMassOnALongBarFollowsTheImpedanceSolution) {
 }
 
 // The rigid striker of RigidMassOnALongBar... with VDC: each node pair gets a dashpot
-// c = VDC/100 * 2 min(m1, m2) omega, omega = sqrt(k (m1 + m2) / (m1 m2)) (the LS-DYNA definition,
-// from the two nodes' lumped masses), in parallel with its spring. The interface is then k_i
+// c = VDC/100 * 2 min(m1, m2) omega, omega = sqrt(k (m1 + m2) / (m1 m2)) (the LS-DYNA definition)
+// from the bar node's lumped mass m2 and, for the rigid striker's node, its body's mass shared by
+// the body's contact nodes, m1 = M / N (docs/theory/contact.md §3), in parallel with its spring. The interface is then k_i
 // parallel c_i (sums over the 81 face-node pairs, two-way), in series with the bar's end Z:
 //   M V' = -F,  F = k_i u + c_i (V - F / Z)  (no pull: F >= 0),  u' = V - F / Z,
 // integrated by RK4 with a step 1/400 of the FE one, with the dashpot's dissipation.
@@ -239,12 +240,23 @@ StrikerWithVdc strikerWithVdc(double vdc, double tssfac) {
     const double kPair = 0.1 * (kE / 3.0) * kH;
     StrikerWithVdc r;
     int pairs = 0;
+    // The striker's contact nodes: its exterior (the part is the contact surface).
+    int exterior = 0;
+    for (int i = 0; i < nA; ++i) {
+        const double* p = &x0[3 * std::size_t(i)];
+        const auto onFace = [](double v, double lo, double hi) {
+            return std::fabs(v - lo) < 1e-12 || std::fabs(v - hi) < 1e-12;
+        };
+        if (onFace(p[0], -kWidth - gap, -gap) || onFace(p[1], 0.0, kWidth) || onFace(p[2], 0.0, kWidth))
+            ++exterior;
+    }
+    EXPECT_EQ(exterior, 9 * 9 * 9 - 7 * 7 * 7);
     for (int i = 0; i < nA; ++i) {
         if (std::fabs(x0[3 * std::size_t(i)] + gap) > 1e-12) continue;
         for (std::size_t j = std::size_t(nA); j < mass.size(); ++j)
             if (std::fabs(x0[3 * j]) < 1e-12 && std::fabs(x0[3 * j + 1] - x0[3 * std::size_t(i) + 1]) < 1e-9 &&
                 std::fabs(x0[3 * j + 2] - x0[3 * std::size_t(i) + 2]) < 1e-9) {
-                const double m1 = mass[std::size_t(i)], m2 = mass[j];
+                const double m1 = M / double(exterior), m2 = mass[j];
                 r.ci += 2.0 * vdc / 100.0 * 2.0 * std::min(m1, m2) * std::sqrt(kPair * (m1 + m2) / (m1 * m2));
                 ++pairs;
             }
