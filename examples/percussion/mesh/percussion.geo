@@ -26,24 +26,24 @@
 // housing's bores (the tied contacts bridge them).
 
 DefineConstant[
-  NT = {12, Name "Parameters/NT: layers of the quarter revolution"},
-  H = {0.0097, Name "Parameters/H: axial element size of the swept parts [m]"},
-  HR = {0.004, Name "Parameters/HR: radial element size of the swept parts [m]"},
-  HH = {0.0104, Name "Parameters/HH: element size of the housing [m]"},
-  TOOL = {0, Choices {0, 1}, Name "Parameters/TOOL: mesh the tool (Case 2)"},
-  HT = {0.0154, Name "Parameters/HT: axial element size of the tool [m]"},
-  HTR = {0.006, Name "Parameters/HTR: radial element size of the tool [m]"},
-  NTT = {8, Name "Parameters/NTT: layers of the tool's quarter revolution"},
-  M_PISTON = {11.2, Name "Parameters/M_PISTON: piston mass, full model [kg]"},
-  M_VALVE = {0.3, Name "Parameters/M_VALVE: valve mass, full model [kg]"},
-  A_A = {6.7e-4, Name "Parameters/A_A: piston area in cavity A [m^2]"},
-  A_B = {1.96e-4, Name "Parameters/A_B: piston area in cavity B [m^2]"},
-  A_C = {1.98e-4, Name "Parameters/A_C: valve area in cavity C [m^2]"},
-  A_D = {2.39e-4, Name "Parameters/A_D: valve area in cavity D [m^2]"},
-  S_P = {0.0915, Name "Parameters/S_P: piston stroke between its end stops [m]"},
-  S_V = {0.01, Name "Parameters/S_V: valve travel between its end stops [m]"},
-  X_TOOL = {0.085, Name "Parameters/X_TOOL: piston position x_p at which it touches the tool [m]"},
-  L_TOOL = {0.4, Name "Parameters/L_TOOL: tool length [m]"}
+  NT = {12, Name "Parameters/NT", Help "layers of the quarter revolution"},
+  H = {0.0097, Name "Parameters/H", Help "axial element size of the swept parts [m]"},
+  HR = {0.004, Name "Parameters/HR", Help "radial element size of the swept parts [m]"},
+  HH = {0.0104, Name "Parameters/HH", Help "element size of the housing [m]"},
+  TOOL = {0, Choices {0, 1}, Name "Parameters/TOOL", Help "mesh the tool (Case 2)"},
+  HT = {0.0154, Name "Parameters/HT", Help "axial element size of the tool [m]"},
+  HTR = {0.006, Name "Parameters/HTR", Help "radial element size of the tool [m]"},
+  NTT = {8, Name "Parameters/NTT", Help "layers of the tool's quarter revolution"},
+  M_PISTON = {11.2, Name "Parameters/M_PISTON", Help "piston mass, full model [kg]"},
+  M_VALVE = {0.3, Name "Parameters/M_VALVE", Help "valve mass, full model [kg]"},
+  A_A = {6.7e-4, Name "Parameters/A_A", Help "piston area in cavity A [m^2]"},
+  A_B = {1.96e-4, Name "Parameters/A_B", Help "piston area in cavity B [m^2]"},
+  A_C = {1.98e-4, Name "Parameters/A_C", Help "valve area in cavity C [m^2]"},
+  A_D = {2.39e-4, Name "Parameters/A_D", Help "valve area in cavity D [m^2]"},
+  S_P = {0.0915, Name "Parameters/S_P", Help "piston stroke between its end stops [m]"},
+  S_V = {0.01, Name "Parameters/S_V", Help "valve travel between its end stops [m]"},
+  X_TOOL = {0.085, Name "Parameters/X_TOOL", Help "piston position x_p at which it touches the tool [m]"},
+  L_TOOL = {0.4, Name "Parameters/L_TOOL", Help "tool length [m]"}
 ];
 
 RHO = 7850;           // steel (Table 1)
