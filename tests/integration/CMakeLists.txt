@@ -86,8 +86,8 @@ koppla_add_test(koppla_percussion_tests
   SOURCES PercussionModelTest.cpp
   DEPENDS koppla::hmf koppla_test_support)
 koppla_add_test(koppla_percussion_case1_tests
-  SOURCES PercussionCase1Test.cpp
-  DEPENDS koppla::gmsh koppla::dyna koppla::fe_output pugixml::pugixml koppla_test_support)
+  SOURCES PercussionCase1Test.cpp PercussionImpactTest.cpp
+  DEPENDS koppla::gmsh koppla::dyna koppla::fe koppla::fe_output pugixml::pugixml koppla_test_support)
 
 # koppla analyze and system converge. The fixtures in tests/data/analysis are closed-form signals
 # (formulas in generate.py there): a 23 Hz sine of 0.08 m stroke sampled every 0.1 ms, whose rising

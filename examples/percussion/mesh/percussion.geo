@@ -31,7 +31,7 @@ DefineConstant[
   HR = {0.004, Name "Parameters/HR", Help "radial element size of the swept parts [m]"},
   HH = {0.0104, Name "Parameters/HH", Help "element size of the housing [m]"},
   TOOL = {0, Choices {0, 1}, Name "Parameters/TOOL", Help "mesh the tool (Case 2)"},
-  HT = {0.0154, Name "Parameters/HT", Help "axial element size of the tool [m]"},
+  HT = {0.0192, Name "Parameters/HT", Help "axial element size of the tool [m]"},
   HTR = {0.006, Name "Parameters/HTR", Help "radial element size of the tool [m]"},
   NTT = {8, Name "Parameters/NTT", Help "layers of the tool's quarter revolution"},
   M_PISTON = {11.2, Name "Parameters/M_PISTON", Help "piston mass, full model [kg]"},
@@ -43,7 +43,7 @@ DefineConstant[
   S_P = {0.0915, Name "Parameters/S_P", Help "piston stroke between its end stops [m]"},
   S_V = {0.01, Name "Parameters/S_V", Help "valve travel between its end stops [m]"},
   X_TOOL = {0.085, Name "Parameters/X_TOOL", Help "piston position x_p at which it touches the tool [m]"},
-  L_TOOL = {0.4, Name "Parameters/L_TOOL", Help "tool length [m]"}
+  L_TOOL = {0.5, Name "Parameters/L_TOOL", Help "tool length [m]"}
 ];
 
 RHO = 7850;           // steel (Table 1)
