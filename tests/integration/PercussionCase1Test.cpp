@@ -172,3 +172,22 @@ TEST(PercussionCase1, FeModelHasTheReferencesMassesAreasAndEndStops) {
         << "examples/percussion/mesh/case1.k is out of date: run koppla fe mesh "
            "examples/percussion/mesh/percussion.geo -o examples/percussion/mesh/case1.k";
 }
+
+// Case 2's mesh deck (the .geo with TOOL = 1) is current too, and adds the tool: 1040 hex8 (the
+// paper's), its far end and its impact face.
+TEST(PercussionCase2, CommittedMeshIsTheGeosWithTheTool) {
+    gmsh::ReadOptions ro;
+    ro.parameters = {{"TOOL", 1.0}};
+    const gmsh::Conversion mesh = gmsh::convertMesh(gmsh::readGmsh(kExample / "mesh/percussion.geo", ro));
+    std::size_t toolHexes = 0;
+    for (const auto& e : mesh.model.solids)
+        if (e.part == 6) ++toolHexes;
+    EXPECT_EQ(toolHexes, 1040u);
+    dyna::WriteOptions wo;
+    wo.comments = mesh.comments;
+    std::ifstream in(kExample / "mesh/case2.k");
+    const std::string committed((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_TRUE(committed == dyna::formatDeck(mesh.model, wo))
+        << "examples/percussion/mesh/case2.k is out of date: run koppla fe mesh "
+           "examples/percussion/mesh/percussion.geo --set TOOL=1 -o examples/percussion/mesh/case2.k";
+}

@@ -31,7 +31,7 @@ DefineConstant[
   HR = {0.004, Name "Parameters/HR", Help "radial element size of the swept parts [m]"},
   HH = {0.0104, Name "Parameters/HH", Help "element size of the housing [m]"},
   TOOL = {0, Choices {0, 1}, Name "Parameters/TOOL", Help "mesh the tool (Case 2)"},
-  HT = {0.0192, Name "Parameters/HT", Help "axial element size of the tool [m]"},
+  HT = {0.0193, Name "Parameters/HT", Help "axial element size of the tool [m]"},
   HTR = {0.006, Name "Parameters/HTR", Help "radial element size of the tool [m]"},
   NTT = {8, Name "Parameters/NTT", Help "layers of the tool's quarter revolution"},
   M_PISTON = {11.2, Name "Parameters/M_PISTON", Help "piston mass, full model [kg]"},
