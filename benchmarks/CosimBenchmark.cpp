@@ -7,7 +7,10 @@
 //                        FE compute (the exchange latency) from the FE side's summary;
 //                        goal median <= 15 us round trip (the paper: ~1.4 ms per coupled step);
 //   BM_PistonCoSimulation  the rigid-piston co-simulation (tests/data/cosim/piston_cosim.hmf)
-//                        for 3e5 steps of 1e-6 s: goal <= 10 s wall (the paper: ~7 min).
+//                        for 3e5 steps of 1e-6 s: goal <= 10 s wall (the paper: ~7 min);
+//   BM_PercussionCase1   the paper's Case 1 (examples/percussion/case1: the reference model with
+//                        the rigid FE deck of 17,267 elements, 4 + 2 ports) for 0.3 s at 1e-6 s:
+//                        goal <= 10 s wall (issue 12; the paper: ~7 min).
 // Run: build/release/benchmarks/koppla_cosim_benchmark (on an otherwise idle machine).
 
 #include "CoupledRun.hpp"
@@ -106,6 +109,23 @@ void BM_PistonCoSimulation(benchmark::State& state) {
     state.counters["fe_waiting_s"] = run.fe.waitSeconds;
 }
 BENCHMARK(BM_PistonCoSimulation)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+
+void BM_PercussionCase1(benchmark::State& state) {
+    const fs::path dir = fs::path(KOPPLA_SOURCE_DIR) / "examples/percussion/case1";
+    const CosimConfig config = readCosimConfig(dir / "cosim.k");
+    CoupledRun run;
+    for (auto _ : state) {
+        const auto t0 = Clock::now();
+        run = runCoupled(dir / "system.hmf", dir / "case1.k", config, freshDir("bench_case1"));
+        state.SetIterationTime(std::chrono::duration<double>(Clock::now() - t0).count());
+    }
+    state.counters["steps"] = double(run.fe.steps);
+    state.counters["fe_cycles"] = double(run.fe.cycles);
+    state.counters["latency_median_us"] = 1e6 * run.fe.latencyMedian;
+    state.counters["fe_s"] = run.fe.solverSeconds;
+    state.counters["fe_waiting_s"] = run.fe.waitSeconds;
+}
+BENCHMARK(BM_PercussionCase1)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 
 } // namespace
 
