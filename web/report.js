@@ -466,7 +466,14 @@
       pending = requestAnimationFrame(resize);
     });
     body.dataset.plots = String(charts.length);
-    setView(full.min, full.max);
+    if (payload.window) { // `koppla report --window-at T --window W`: open on that window
+      const toUnit = scaler(payload.time.scale);
+      windowInput.value = String(toUnit(payload.window.width));
+      centreInput.value = String(toUnit(payload.window.centre));
+      zoomAround(toUnit(payload.window.centre));
+    } else {
+      setView(full.min, full.max);
+    }
   } catch (e) {
     showError(String(e && e.message ? e.message : e));
   }

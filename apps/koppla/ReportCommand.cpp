@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <limits>
 #include <memory>
 
 namespace koppla::app {
@@ -26,6 +27,8 @@ struct ReportOptions {
     std::string summary;
     long long maxPoints = 1'000'000;
     bool quiet = false;
+    double windowAt = std::numeric_limits<double>::quiet_NaN();
+    double window = 1e-3;
 };
 
 void reportCommand(const ReportOptions& o) {
@@ -51,6 +54,8 @@ void reportCommand(const ReportOptions& o) {
     });
     report::Options options;
     options.title = o.title;
+    options.windowAt = o.windowAt;
+    options.window = o.window;
     options.signals = o.signals;
     options.maxPointsPerSeries = std::size_t(o.maxPoints);
     const report::Report r = report::buildReport(files, options, logger);
@@ -117,6 +122,10 @@ void addReportCommand(CLI::App& app) {
                     "Longer series are reduced to this many samples (minimum and maximum of "
                     "blocks) in the page");
     cmd->add_option("--summary", o->summary, "Write a JSON summary here");
+    cmd->add_option("--window-at", o->windowAt,
+                    "Open the page on the window around this time, s (the paper's Figure 8: a p_A "
+                    "peak; default: the whole run)");
+    cmd->add_option("--window", o->window, "The window's width, s (default 1e-3)");
     cmd->add_flag("-q,--quiet", o->quiet, "No summary on stdout");
     cmd->callback([o] { reportCommand(*o); });
 }

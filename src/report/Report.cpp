@@ -298,6 +298,14 @@ std::string reportPayload(const std::vector<ResultFile>& files, const Options& o
     payload["uplot"] = std::string(assets::uplotVersion());
     payload["time"] = {
         {"unit", ms ? "ms" : "s"}, {"scale", ms ? 1e3 : 1.0}, {"start", start}, {"stop", stop}};
+    if (std::isfinite(options.windowAt)) {
+        KOPPLA_CHECK(std::isfinite(options.window) && options.window > 0.0,
+                     "report: the window must be positive, got {} s", options.window);
+        KOPPLA_CHECK(options.windowAt >= start && options.windowAt <= stop,
+                     "report: the window's centre {} s is outside the runs ({} to {} s)",
+                     options.windowAt, start, stop);
+        payload["window"] = {{"centre", options.windowAt}, {"width", options.window}};
+    }
     Json jfiles = Json::array();
     Json jtimes = Json::array();
     for (std::size_t k = 0; k < files.size(); ++k) {

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <span>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +27,10 @@ struct Options {
     // A series longer than this is reduced to the minimum and maximum of equal sample blocks
     // before it goes into the page (the page stays openable; peaks survive).
     std::size_t maxPointsPerSeries = 1'000'000;
+    // The page opens on the window [windowAt - window / 2, windowAt + window / 2] (s) instead of
+    // the whole run (the paper's Figure 8: 1 ms around a p_A peak). NaN: the whole run.
+    double windowAt = std::numeric_limits<double>::quiet_NaN();
+    double window = 1e-3;
 };
 
 // The percussion unit's piston and valve displacements and cavity A and C pressures (the source

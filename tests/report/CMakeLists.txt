@@ -56,6 +56,11 @@ koppla_report_page_test(units CMD ${KOPPLA_REPORT_DATA}/reference.csv --signal "
 koppla_report_page_test(overlay CMD ${KOPPLA_REPORT_DATA}/reference.csv ${KOPPLA_REPORT_DATA}/cosim.csv
   ERR_REGEX "warning: cosim.csv has no column 'p_C#out#Value': plotted from reference.csv only")
 
+# The page opens on a window (the paper's Figure 8: 1 ms around the co-simulation's p_A peak).
+koppla_report_page_test(window CMD ${KOPPLA_REPORT_DATA}/reference.csv ${KOPPLA_REPORT_DATA}/cosim.csv
+  --window-at 0.030 --window 0.002
+  ERR_REGEX "warning: cosim.csv has no column 'p_C#out#Value': plotted from reference.csv only")
+
 # Bad input: one line naming the file and the culprit, exit code 2.
 koppla_report_cli_test(bad.missing_signal 2 CMD report ${KOPPLA_REPORT_DATA}/reference.csv
   --signal "p_X#out#Value" -o bad.html
@@ -65,6 +70,10 @@ koppla_report_cli_test(bad.signal_missing_in_second 2 CMD report ${KOPPLA_REPORT
   ERR_REGEX "cosim.csv: no column named 'Piston#P1#Velocity'")
 koppla_report_cli_test(bad.missing_file 2 CMD report ${KOPPLA_REPORT_DATA}/no_such.csv -o bad.html
   ERR_REGEX "no_such.csv: no such file")
+koppla_report_cli_test(bad.window_outside 2 CMD report ${KOPPLA_REPORT_DATA}/reference.csv
+  --window-at 5 -o bad.html ERR_REGEX "the window's centre 5 s is outside the runs")
+koppla_report_cli_test(bad.window_width 2 CMD report ${KOPPLA_REPORT_DATA}/reference.csv
+  --window-at 0.03 --window 0 -o bad.html ERR_REGEX "the window must be positive")
 koppla_report_cli_test(bad.three_files 2 CMD report ${KOPPLA_REPORT_DATA}/reference.csv
   ${KOPPLA_REPORT_DATA}/cosim.csv ${KOPPLA_REPORT_DATA}/cosim.csv -o bad.html)
 koppla_report_cli_test(bad.max_points 2 CMD report ${KOPPLA_REPORT_DATA}/reference.csv --max-points 3

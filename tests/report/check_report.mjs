@@ -4,7 +4,7 @@
 // warnings; no request other than the page file itself. Expected numbers come from the fixture's
 // formulas (tests/data/report/README.md) and from the CSV files, read here on their own.
 //
-//   node check_report.mjs --page P.html --scenario single|units|overlay --data DIR
+//   node check_report.mjs --page P.html --scenario single|units|overlay|window --data DIR
 //        --web WEB_DIR --chromium /usr/bin/chromium [--screenshot P.png]
 import { createRequire } from 'node:module';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
@@ -233,6 +233,17 @@ try {
     const values = await page.evaluate(() => [...document.querySelectorAll(
       '.k-card[data-signal="p_A#out#Value"] .u-legend .u-value')].map((e) => e.textContent));
     check(values.length === 3 && values.every((v) => v !== '—' && v !== '--'), `hover shows both files: ${values}`);
+  } else if (args.scenario === 'window') {
+    // Opened on --window-at 0.030 --window 0.002: 29..31 ms on every plot, at full resolution.
+    check(near(state.view[0], 29, 1e-9) && near(state.view[1], 31, 1e-9), `opens on 29..31 ms: ${state.view}`);
+    sameWindowEverywhere(state, 'opening window');
+    const pA = card(state, 'p_A#out#Value');
+    check(pA.visible[0] > 0 && pA.drawn[0] === pA.visible[0] + 2, `full resolution: visible ${pA.visible}, drawn ${pA.drawn}`);
+    const inputs = await page.evaluate(() => [document.querySelector('#k-window').value, document.querySelector('#k-centre').value]);
+    check(Number(inputs[0]) === 2 && Number(inputs[1]) === 30, `window and centre inputs: ${inputs}`);
+    await page.click('#k-reset');
+    state = await settled();
+    check(near(state.view[0], 0, 1e-9) && near(state.view[1], 40, 1e-9), `Full range still shows 0..40 ms: ${state.view}`);
   } else {
     throw new Error(`unknown scenario ${args.scenario}`);
   }
