@@ -18,10 +18,11 @@ C                       13       4.0     1.0e5
 *COSIM_HYDRAULIC_PORT
 D                       14       4.0     1.0e5
 $ The moving parts: X0 = their start positions (the paper: x = 0.04 m and 0.005 m); B = the
-$ reference cylinders' viscous friction B_p (B_piston 20, B_valve 10 N s/m).
+$ reference cylinders' viscous friction B_p (B_piston 20, B_valve 10 N s/m). The elastic piston's
+$ position is the mean over its impact face (node set 41, as the paper); the valve's over its part.
 *COSIM_MECHANICAL_PORT
 $ NAME               PID      NSID       SYM        X0        F0
-Piston                   1                 4.0      0.04       0.0
+Piston                            41       4.0      0.04       0.0
 $       AX        AY        AZ         B
        1.0       0.0       0.0      20.0
 *COSIM_MECHANICAL_PORT
