@@ -72,6 +72,18 @@ std::set<std::string> connections(pugi::xml_node system,
     return out;
 }
 
+// The mesh deck `koppla fe mesh` writes for `mesh`, against the committed one.
+void expectCommittedMesh(const gmsh::Conversion& mesh, const std::string& name,
+                         const std::string& set) {
+    dyna::WriteOptions wo;
+    wo.comments = mesh.comments;
+    std::ifstream in(kExample / "mesh" / name);
+    const std::string committed((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_TRUE(committed == dyna::formatDeck(mesh.model, wo))
+        << "examples/percussion/mesh/" << name << " is out of date: run koppla fe mesh "
+        << "examples/percussion/mesh/percussion.geo " << set << "-o examples/percussion/mesh/" << name;
+}
+
 double parameter(const std::map<std::string, std::string>& p, const std::string& name) {
     const auto it = p.find(name);
     EXPECT_NE(it, p.end()) << name;
@@ -166,11 +178,7 @@ TEST(PercussionCase1, FeModelHasTheReferencesMassesAreasAndEndStops) {
     EXPECT_NEAR(planeX(24) - planeX(14), parameter(p, "s_valve") - x0Valve, 1e-12);
 
     // The committed mesh deck is the .geo's (Gmsh 4.8 meshes deterministically).
-    std::ifstream in(kExample / "mesh/case1.k");
-    const std::string committed((std::istreambuf_iterator<char>(in)), {});
-    EXPECT_TRUE(committed == dyna::formatDeck(mesh.model, wo))
-        << "examples/percussion/mesh/case1.k is out of date: run koppla fe mesh "
-           "examples/percussion/mesh/percussion.geo -o examples/percussion/mesh/case1.k";
+    expectCommittedMesh(mesh, "case1.k", "");
 }
 
 // Case 2's mesh deck (the .geo with TOOL = 1) is current too, and adds the tool: 1040 hex8 (the
@@ -183,11 +191,5 @@ TEST(PercussionCase2, CommittedMeshIsTheGeosWithTheTool) {
     for (const auto& e : mesh.model.solids)
         if (e.part == 6) ++toolHexes;
     EXPECT_EQ(toolHexes, 1040u);
-    dyna::WriteOptions wo;
-    wo.comments = mesh.comments;
-    std::ifstream in(kExample / "mesh/case2.k");
-    const std::string committed((std::istreambuf_iterator<char>(in)), {});
-    EXPECT_TRUE(committed == dyna::formatDeck(mesh.model, wo))
-        << "examples/percussion/mesh/case2.k is out of date: run koppla fe mesh "
-           "examples/percussion/mesh/percussion.geo --set TOOL=1 -o examples/percussion/mesh/case2.k";
+    expectCommittedMesh(mesh, "case2.k", "--set TOOL=1 ");
 }

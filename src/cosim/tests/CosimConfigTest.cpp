@@ -75,6 +75,11 @@ TEST(CosimConfig, ReadsThePercussionUnitsConfiguration) {
     EXPECT_TRUE(a.region);
     EXPECT_DOUBLE_EQ(a.regionMax, 0.05);
     EXPECT_DOUBLE_EQ(a.start, 1e5);          // P0 blank: 1e5
+    EXPECT_TRUE(a.cavitation);               // CAV blank: 1
+    EXPECT_FALSE(readCosimConfig(writeFile("cav0.k", "*COSIM_HYDRAULIC_PORT\nA,1,1,1e5,0\n"
+                                                     "*COSIM_CONTROL\n1e-6,0,0.1\n"))
+                     .ports[0]
+                     .cavitation);
     EXPECT_DOUBLE_EQ(c.ports[2].start, 0.0); // F0 blank: 0
     EXPECT_FALSE(c.ports[1].region);         // free format, no region card
     EXPECT_EQ(c.ports[1].segmentSet, 2);
@@ -169,6 +174,8 @@ TEST(CosimConfig, BadInputNamesFileAndLine) {
     EXPECT_TRUE(has(e, "d.k:2") && has(e, "one of PID")) << e;
     e = errorOf("d2.k", "*COSIM_MECHANICAL_PORT\nP,1,,1\n1,0,0,-3\n" + control);
     EXPECT_TRUE(has(e, "d2.k:3") && has(e, "friction B") && has(e, "negative")) << e;
+    e = errorOf("d3.k", "*COSIM_HYDRAULIC_PORT\nA,1,4,1e5,2\n" + control);
+    EXPECT_TRUE(has(e, "d3.k:2") && has(e, "CAV") && has(e, "got 2")) << e;
     e = errorOf("e.k", "*COSIM_HYDRAULIC_PORT\nA,1,-4\n" + control);
     EXPECT_TRUE(has(e, "e.k:2") && has(e, "SYM") && has(e, "positive")) << e;
     e = errorOf("f.k", "*COSIM_HYDRAULIC_PORT\nA,1,1\n*COSIM_CONTROL\n1e-6,0,0.1,IMPLICIT\n");

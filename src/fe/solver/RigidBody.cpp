@@ -143,45 +143,17 @@ void RigidBody::advanceVelocity(double dtn) {
 }
 
 namespace {
-// x = centre + offset, v = velocity + omega x offset for the nodes at `slots` of `nodes`.
-template <class Slots>
-void placeNodes(const RigidBody& b, const Slots& slots, std::vector<double>& x, std::vector<double>& v) {
-    const double* o = b.offsets.data();
-    const bool turning = b.omega != Vec3{0.0, 0.0, 0.0};
-    for (const std::size_t i : slots) {
-        const std::size_t n = 3 * std::size_t(b.nodes[i]);
-        const Vec3 r = {o[3 * i], o[3 * i + 1], o[3 * i + 2]};
-        const Vec3 wr = turning ? cross(b.omega, r) : Vec3{0.0, 0.0, 0.0};
-        for (std::size_t c = 0; c < 3; ++c) {
-            x[n + c] = b.centre[c] + r[c];
-            v[n + c] = b.velocity[c] + wr[c];
-        }
+// x = centre + offset, v = velocity + omega x offset for the node at position i of b.nodes.
+void placeNode(const RigidBody& b, std::size_t i, bool turning, std::vector<double>& x,
+               std::vector<double>& v) {
+    const std::size_t n = 3 * std::size_t(b.nodes[i]);
+    const Vec3 r = {b.offsets[3 * i], b.offsets[3 * i + 1], b.offsets[3 * i + 2]};
+    const Vec3 wr = turning ? cross(b.omega, r) : Vec3{0.0, 0.0, 0.0};
+    for (std::size_t c = 0; c < 3; ++c) {
+        x[n + c] = b.centre[c] + r[c];
+        v[n + c] = b.velocity[c] + wr[c];
     }
 }
-
-struct AllSlots { // 0 .. n-1 without a vector
-    std::size_t n;
-    struct It {
-        std::size_t i;
-        std::size_t operator*() const { return i; }
-        It& operator++() { ++i; return *this; }
-        bool operator!=(const It& o) const { return i != o.i; }
-    };
-    It begin() const { return {0}; }
-    It end() const { return {n}; }
-};
-
-struct SlotList {
-    const std::vector<int>& s;
-    struct It {
-        std::vector<int>::const_iterator p;
-        std::size_t operator*() const { return std::size_t(*p); }
-        It& operator++() { ++p; return *this; }
-        bool operator!=(const It& o) const { return p != o.p; }
-    };
-    It begin() const { return {s.begin()}; }
-    It end() const { return {s.end()}; }
-};
 } // namespace
 
 void RigidBody::advancePosition(double dt, std::vector<double>& x, std::vector<double>& v,
@@ -215,18 +187,17 @@ void RigidBody::advancePosition(double dt, std::vector<double>& x, std::vector<d
         }
     }
     placed = !translating && !turning;
-    if (everyNode || placed) {
-        placeNodes(*this, AllSlots{nodes.size()}, x, v);
-        stale = false;
-    } else {
-        placeNodes(*this, SlotList{loadedSlots}, x, v);
-        stale = true;
-    }
+    stale = !everyNode && !placed;
+    if (stale)
+        for (const int i : loadedSlots) placeNode(*this, std::size_t(i), turning, x, v);
+    else
+        for (std::size_t i = 0; i < nodes.size(); ++i) placeNode(*this, i, turning, x, v);
 }
 
 void RigidBody::sync(std::vector<double>& x, std::vector<double>& v) {
     if (!stale) return;
-    placeNodes(*this, AllSlots{nodes.size()}, x, v);
+    const bool turning = omega != Vec3{0.0, 0.0, 0.0};
+    for (std::size_t i = 0; i < nodes.size(); ++i) placeNode(*this, i, turning, x, v);
     stale = false;
 }
 

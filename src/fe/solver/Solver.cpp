@@ -513,9 +513,8 @@ void Solver::Impl::buildContact() {
         const int b = nodeBody[std::size_t(n)];
         if (b < 0) continue;
         const RigidBody& body = bodies[std::size_t(b)];
-        contactMass[std::size_t(n)] = (body.fixedT == 7u && body.fixedR == 7u)
-                                          ? 1e30
-                                          : body.mass / double(contactCount[std::size_t(b)]);
+        contactMass[std::size_t(n)] =
+            body.still() ? 1e30 : body.mass / double(contactCount[std::size_t(b)]);
         changed = true;
     }
     if (!changed) return;
