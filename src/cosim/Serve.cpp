@@ -149,6 +149,7 @@ void writeSummary(const std::filesystem::path& path, const ServeSummary& s,
                          {"damping", e.damping},     {"external_work", e.externalWork},
                          {"total", e.total()}};
     }
+    if (!s.peakStresses.empty()) j["von_mises_max"] = fe::peakStressJson(s.peakStresses);
     j["files"] = s.files;
     j["input_files"] = o.inputFiles;
     j["unknown_keywords"] = o.unknownKeywords;
@@ -220,6 +221,7 @@ ServeSummary serve(const fe::Model& deckModel, const CosimConfig& config, const 
             if (outputs) {
                 try {
                     outputs->write(structure->solver(), structure->solver().timeStep(), true);
+                    s.peakStresses = outputs->peakStresses();
                 } catch (const Error&) {
                 }
             }

@@ -10,6 +10,7 @@
 #include "core/Log.hpp"
 #include "cosim/config/CosimConfig.hpp"
 #include "fe/Model.hpp"
+#include "fe/output/RunSummary.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -52,6 +53,7 @@ struct ServeSummary {
     double wallSeconds = 0.0, solverSeconds = 0.0, waitSeconds = 0.0, outputSeconds = 0.0;
     // From the client's BYE: the exchange as the system side saw it.
     double clientExchangeSeconds = 0.0, latencyMedian = 0.0, latencyP99 = 0.0;
+    std::vector<fe::PeakStress> peakStresses; // each deformable part's most loaded element
     std::vector<std::string> files;
 };
 

@@ -18,32 +18,46 @@ StructureCoupling::StructureCoupling(const fe::Model& model, const CosimConfig& 
     _solver = std::make_unique<fe::Solver>(model, so);
     _solver->setCouplingScheme(config.control.scheme == Scheme::Exact ? fe::CouplingScheme::Exact
                                                                       : fe::CouplingScheme::Lagged);
-    for (const PortConfig& p : config.ports) {
-        try {
-            if (p.kind == PortKind::Hydraulic) {
-                fe::PressurePortSpec spec;
-                spec.segmentSet = p.segmentSet;
-                spec.symmetry = p.symmetry;
-                spec.cavitation = p.cavitation;
-                if (p.region) {
-                    spec.regionAxis = p.regionAxis;
-                    spec.regionMin = p.regionMin;
-                    spec.regionMax = p.regionMax;
+    // Mechanical ports first: a cavity region may follow their displacement (the FE solver's
+    // port indices, _ports[i] for the configuration's port i).
+    _ports.assign(config.ports.size(), -1);
+    for (int pass = 0; pass < 2; ++pass)
+        for (std::size_t i = 0; i < config.ports.size(); ++i) {
+            const PortConfig& p = config.ports[i];
+            if ((p.kind == PortKind::Hydraulic) != (pass == 1)) continue;
+            try {
+                if (p.kind == PortKind::Hydraulic) {
+                    fe::PressurePortSpec spec;
+                    spec.segmentSet = p.segmentSet;
+                    spec.symmetry = p.symmetry;
+                    spec.cavitation = p.cavitation;
+                    if (p.region) {
+                        spec.regionAxis = p.regionAxis;
+                        spec.regionMin = p.regionMin;
+                        spec.regionMax = p.regionMax;
+                        const auto follower = [&](const std::string& name) {
+                            if (name.empty()) return -1;
+                            for (std::size_t j = 0; j < config.ports.size(); ++j)
+                                if (config.ports[j].name == name) return _ports[j];
+                            return -1;
+                        };
+                        spec.regionMinPort = follower(p.regionMinPort);
+                        spec.regionMaxPort = follower(p.regionMaxPort);
+                    }
+                    _ports[i] = _solver->addPressurePort(spec);
+                } else {
+                    fe::MotionPortSpec spec;
+                    spec.part = p.part;
+                    spec.nodeSet = p.nodeSet;
+                    spec.axis = p.axis;
+                    spec.symmetry = p.symmetry;
+                    spec.damping = p.friction;
+                    _ports[i] = _solver->addMotionPort(spec);
                 }
-                _ports.push_back(_solver->addPressurePort(spec));
-            } else {
-                fe::MotionPortSpec spec;
-                spec.part = p.part;
-                spec.nodeSet = p.nodeSet;
-                spec.axis = p.axis;
-                spec.symmetry = p.symmetry;
-                spec.damping = p.friction;
-                _ports.push_back(_solver->addMotionPort(spec));
+            } catch (const Error& e) {
+                throw Error(fmt::format("{}: port '{}': {}", p.where, p.name, e.what()));
             }
-        } catch (const Error& e) {
-            throw Error(fmt::format("{}: port '{}': {}", p.where, p.name, e.what()));
         }
-    }
     _results.resize(config.ports.size());
 }
 

@@ -234,7 +234,9 @@ void DeckBuilder::databaseD3plot(const Block& b) {
     const Card c(b.context, optional(b, 0), kD3plot);
     _model.database.d3plotDt = c.real(0);
     requireNonNegative(c, 0);
-    ignored(c, 1);
+    _model.database.d3plotCurve = c.integer(1);
+    if (_model.database.d3plotCurve < 0) c.fail(1, "LCDT must not be negative (a curve id, or 0)");
+    if (_model.database.d3plotCurve > 0) reference(RefKind::Curve, _model.database.d3plotCurve, c, 1);
     ignored(c, 2);
     ignored(c, 4);
     // NPLTC > 0: DT = ENDTIM / NPLTC, overriding DT (resolved when the deck is read).

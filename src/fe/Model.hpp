@@ -159,6 +159,9 @@ struct Control {
 
 struct Database {
     double nodoutDt = 0.0, eloutDt = 0.0, glstatDt = 0.0, d3plotDt = 0.0;
+    // *DATABASE_BINARY_D3PLOT LCDT: a curve of the interval (s) over time, in place of DT: after
+    // the state at t the next is at t + f(t) (0: DT).
+    int d3plotCurve = 0;
     std::vector<int> historyNodes, historySolids;
 };
 

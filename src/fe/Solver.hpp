@@ -92,6 +92,11 @@ struct PressurePortSpec {
     // is zero.
     Vec3 regionAxis{};
     double regionMin = 0.0, regionMax = 0.0;
+    // A bound may follow a moving part: regionMinPort / regionMaxPort is the index of a motion
+    // port (added before this port, its axis the region's) whose displacement along the axis
+    // moves the bound: the region is [regionMin + u_min, regionMax + u_max]. -1: a fixed bound.
+    // (A chamber's walls: the static bore is wetted up to a moving collar.)
+    int regionMinPort = -1, regionMaxPort = -1;
     // Cavitation: the oil cannot pull, p >= 0. Where c + Zc q would be negative the port's
     // pressure is 0 (its c and Zc taken as zero for the cycle, Hopsan's HydraulicCylinderQ), the
     // flow still q. Off: any pressure.

@@ -185,11 +185,11 @@ TEST(PercussionCase1, FeModelHasTheReferencesMassesAreasAndEndStops) {
 // paper's), its far end and its impact face.
 TEST(PercussionCase2, CommittedMeshIsTheGeosWithTheTool) {
     gmsh::ReadOptions ro;
-    ro.parameters = {{"TOOL", 1.0}};
+    ro.parameters = {{"TOOL", 1.0}, {"NTV", 6.0}};
     const gmsh::Conversion mesh = gmsh::convertMesh(gmsh::readGmsh(kExample / "mesh/percussion.geo", ro));
     std::size_t toolHexes = 0;
     for (const auto& e : mesh.model.solids)
         if (e.part == 6) ++toolHexes;
     EXPECT_EQ(toolHexes, 1040u);
-    expectCommittedMesh(mesh, "case2.k", "--set TOOL=1 ");
+    expectCommittedMesh(mesh, "case2.k", "--set TOOL=1 --set NTV=6 ");
 }

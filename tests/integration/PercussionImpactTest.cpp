@@ -93,7 +93,7 @@ TEST(PercussionImpact, PistonOnToolFollowsTheOneDimensionalWave) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     gmsh::ReadOptions ro;
-    ro.parameters = {{"TOOL", 1.0}, {"X_TOOL", 0.0401}};
+    ro.parameters = {{"TOOL", 1.0}, {"NTV", 6.0}, {"X_TOOL", 0.0401}};
     const gmsh::Conversion mesh = gmsh::convertMesh(gmsh::readGmsh(
         fs::path(KOPPLA_SOURCE_DIR) / "examples/percussion/mesh/percussion.geo", ro));
     dyna::writeDeck(mesh.model, dir / "mesh.k");

@@ -98,7 +98,37 @@ $ The end stops (as Case 1) and the impact on the tool.
 *DAMPING_FREQUENCY_RANGE
 $    cdamp      flow     fhigh
     0.0075     100.0   20000.0
+$ Output. glstat every 10 us: each output time also updates every element's largest von Mises
+$ stress (summary.json's von_mises_max, and the VTU field von_mises_max: the paper's Figure 11b).
 *DATABASE_GLSTAT
 $       dt
-    1.0e-4
+    1.0e-5
+$ The fields (VTU/PVD) every 10 ms, and every 20 us from 27.8 to 29.2 ms around the first impact
+$ (the reference's piston passes x_p = 0.085 m at 28.3 ms): LCDT 100 gives the interval.
+*DATABASE_BINARY_D3PLOT
+$       dt      lcdt
+       0.0       100
+*DEFINE_CURVE_TITLE
+d3plot interval
+$     lcid
+       100
+$                  t                 dt
+                 0.0               0.01
+              0.0199               0.01
+                0.02             0.0078
+              0.0201              2.0e-5
+              0.0292              2.0e-5
+             0.02921               0.01
+$ Stress histories (elout.csv) every 10 us of elements in one layer next to z = 0: the piston
+$ liner along its chamber (at the rear shoulder, the bore, the front shoulder; the paper's
+$ Figure 12 is an element of this liner), the piston at its impact face and at its collar, the
+$ tool near its impact face and in its middle.
+*DATABASE_ELOUT
+$       dt
+    1.0e-5
+*DATABASE_HISTORY_SOLID
+$     id1       id2       id3       id4       id5       id6       id7       id8
+     11005     11137     11509     11521     11545     11557     11581     11689
+     11797     11905     12013     12121     12229     12409     12445     12553
+     12565     10597      9277     23846     24326
 *END

@@ -34,6 +34,7 @@ DefineConstant[
   HT = {0.0193, Name "Parameters/HT", Help "axial element size of the tool [m]"},
   HTR = {0.006, Name "Parameters/HTR", Help "radial element size of the tool [m]"},
   NTT = {8, Name "Parameters/NTT", Help "layers of the tool's quarter revolution"},
+  NTV = {12, Name "Parameters/NTV", Help "layers of the valve's quarter revolution (Case 2: 6, for its time step)"},
   M_PISTON = {11.2, Name "Parameters/M_PISTON", Help "piston mass, full model [kg]"},
   M_VALVE = {0.3, Name "Parameters/M_VALVE", Help "valve mass, full model [kg]"},
   A_A = {6.7e-4, Name "Parameters/A_A", Help "piston area in cavity A [m^2]"},
@@ -72,6 +73,7 @@ EndIf
 
 T = Pi/2/NT; KC = Sqrt(T/Sin(T));   // equal-area radius factor of the piston, valve, liners, housing
 TT = Pi/2/NTT; KT = Sqrt(TT/Sin(TT)); // and of the tool
+TV = Pi/2/NTV; KV = Sqrt(TV/Sin(TV)); // and of the valve
 
 // Axial layout (x of the faces at the start).
 XP_REAR = X0P - LR_P; XP_C1 = X0P + LC_P; XP_FRONT = XP_C1 + LF_P;
@@ -92,14 +94,20 @@ XT_REAR = XP_FRONT + (X_TOOL - X0P); // the tool's rear face
 // ---------------------------------------------------------------------------------------------
 // Grid(): a profile of rectangles in the x-r plane (z = 0, r = y), revolved about x by 90 degrees.
 // In: gx[] (x breaks), gr[] (r breaks), gnx[], gnr[] (divisions of each interval), gm[] (cell (i, j)
-// solid: gm[i * (#gr - 1) + j]), gnt (layers). Out: per cell c: gv[c] (volume), gfl[c], gfr[c] (the
+// solid: gm[i * (#gr - 1) + j]), gnt (layers); optionally gR[] (the radius of line j at x line i:
+// gR[i * #gr + j], so that a line may slant across a cell; empty: gr[j] everywhere; Divisions()
+// reads gr[]). Out: per cell c: gv[c] (volume), gfl[c], gfr[c] (the
 // faces at x = gx[i] and gx[i+1]), gfi[c], gfo[c] (the cylinders at gr[j], gr[j+1]), gfz[c] (the face
 // on z = 0), gfy[c] (on y = 0); -1 for an empty cell.
 Function Grid
   NX = #gx[]; NR = #gr[]; NC = (NX - 1) * (NR - 1);
   For i In {0:NX-1}
     For j In {0:NR-1}
-      gp[i*NR + j] = newp; Point(gp[i*NR + j]) = {gx[i], gr[j], 0, 1};
+      rr = gr[j];
+      If (#gR[] > 0)
+        rr = gR[i*NR + j];
+      EndIf
+      gp[i*NR + j] = newp; Point(gp[i*NR + j]) = {gx[i], rr, 0, 1};
     EndFor
   EndFor
   For i In {0:NX-2}
@@ -114,7 +122,7 @@ Function Grid
       Transfinite Curve{glv[i*(NR-1) + j]} = gnr[j] + 1;
     EndFor
   EndFor
-  gs[] = {};
+  gs[] = {}; gv[] = {}; gfl[] = {}; gfr[] = {}; gfi[] = {}; gfo[] = {}; gfz[] = {}; gfy[] = {};
   For c In {0:NC-1}
     gv[c] = -1; gfl[c] = -1; gfr[c] = -1; gfi[c] = -1; gfo[c] = -1; gfz[c] = -1; gfy[c] = -1;
   EndFor
@@ -172,7 +180,7 @@ Function Collect
   EndFor
 Return
 
-symz[] = {}; symy[] = {};
+symz[] = {}; symy[] = {}; gR[] = {};
 
 // ---- the piston: r intervals [RI, RR] [RR, RF] [RF, R]; x: rear rod, collar, front rod -------------
 gx[] = {XP_REAR, X0P, XP_C1, XP_FRONT};
@@ -186,6 +194,8 @@ pistonV[] = gvol[];
 pistonA[] = {gfl[4], gfl[5]};   // the collar's rear face over [RR, R]
 pistonB[] = {gfr[5]};           // its front face over [RF, R]
 pistonImpact[] = {gfr[6], gfr[7]}; // the front rod's end face
+pistonRodA[] = {gfo[0]};        // the rear rod's cylinder (in cavity A where it has left the guide)
+pistonRodB[] = {gfo[7]};        // the front rod's cylinder (in B until it enters the guide)
 
 // ---- the piston liner: r [RR+g, RF+g] [RF+g, R+g] [R+g, RLO]; x: rear guide, chamber, front guide --
 gx[] = {XL_REAR, 0, XL_B, XL_FRONT};
@@ -198,21 +208,39 @@ linerV[] = gvol[];
 linerA[] = {gfr[0], gfr[1]};    // the rear shoulder over [RR+g, R+g]: the inner end stop
 linerB[] = {gfl[7]};            // the front shoulder over [RF+g, R+g]: the outer end stop
 linerOuter[] = {gfo[2], gfo[5], gfo[8]};
+linerBore[] = {gfi[5]};         // the chamber's bore: A behind the collar, B ahead of it
 
-// ---- the valve: r [RI, RB] [RB, RA] [RA, R]; x: rear rod, collar, front rod -------------------------
+// ---- the valve: r [RI, Rm] [Rm, R], Rm = RA along the rear rod and RB along the front rod (the line
+// slants across the collar: a separate line at RB would leave a ring of elements RA - RB = 0.76 mm
+// thick, which would set the time step); x: rear rod, collar, front rod. Its own NTV layers (at
+// NT = 12 the arcs at the 4 mm bore would be 0.5 mm).
 gx[] = {XV_REAR, XV_C0, XV_C1, XV_FRONT};
-gr[] = {KC*RI_V, KC*RB_V, KC*RA_V, KC*R_V};
-gm[] = {1, 1, 0,   1, 1, 1,   1, 0, 0};
+gr[] = {KV*RI_V, KV*RA_V, KV*R_V};
+gR[] = {KV*RI_V, KV*RA_V, KV*R_V,   KV*RI_V, KV*RA_V, KV*R_V,
+        KV*RI_V, KV*RB_V, KV*R_V,   KV*RI_V, KV*RB_V, KV*R_V};
+gm[] = {1, 0,   1, 1,   1, 0};
+gnt = NTV;
 Call Divisions;
 Call Grid;
 Call Collect;
 valveV[] = gvol[];
-valveC[] = {gfl[5]};            // the collar's rear face over [RA, R]
-valveD[] = {gfr[4], gfr[5]};    // its front face over [RB, R]
+valveC[] = {gfl[3]};            // the collar's rear face over [RA, R]
+valveD[] = {gfr[3]};            // its front face over [RB, R]
+valveRodC[] = {gfo[0]};         // the rear rod's cylinder
+valveRodD[] = {gfo[4]};         // the front rod's cylinder
+gR[] = {};
+gnt = NT;
 
-// ---- the valve liner: r [RB+g, RA+g] [RA+g, R+g] [R+g, RLO]; x: rear guide, chamber, front guide ----
+// ---- the valve liner: r [RB+g, Rm] [Rm, R+g] [R+g, RLO], Rm = RA+g at the rear guide (its bore) and
+// halfway between RB+g and R+g at the front guide (which holds the front rod: no ring RA - RB thick
+// there); x: rear guide, chamber, front guide ------------------------------------------------------
 gx[] = {XVL_REAR, XVL_C, XVL_D, XVL_FRONT};
 gr[] = {KC*(RB_V + GAP), KC*(RA_V + GAP), KC*(R_V + GAP), KC*RLO_V};
+RM_VL = (RB_V + R_V)/2 + GAP;
+gR[] = {KC*(RB_V + GAP), KC*(RA_V + GAP), KC*(R_V + GAP), KC*RLO_V,
+        KC*(RB_V + GAP), KC*(RA_V + GAP), KC*(R_V + GAP), KC*RLO_V,
+        KC*(RB_V + GAP), KC*RM_VL, KC*(R_V + GAP), KC*RLO_V,
+        KC*(RB_V + GAP), KC*RM_VL, KC*(R_V + GAP), KC*RLO_V};
 gm[] = {0, 1, 1,   0, 0, 1,   1, 1, 1};
 Call Divisions;
 Call Grid;
@@ -221,6 +249,8 @@ vlinerV[] = gvol[];
 vlinerC[] = {gfr[1]};           // the rear shoulder over [RA+g, R+g]: the stop at x_v = 0
 vlinerD[] = {gfl[6], gfl[7]};   // the front shoulder over [RB+g, R+g]: the stop at x_v = S_V
 vlinerOuter[] = {gfo[2], gfo[5], gfo[8]};
+vlinerBore[] = {gfi[5]};        // the chamber's bore: C behind the collar, D ahead of it
+gR[] = {};
 
 // ---- the housing: around both liners, revolved without layers: tetrahedra -------------------------
 XH_STEP = XVL_FRONT + GAP_X/2;
@@ -268,6 +298,14 @@ Physical Surface("cavity_A", 11) = {pistonA[]};
 Physical Surface("cavity_B", 12) = {pistonB[]};
 Physical Surface("cavity_C", 13) = {valveC[]};
 Physical Surface("cavity_D", 14) = {valveD[]};
+// Every wetted wall of each cavity (Case 2 loads the elastic liners and rods with the pressure
+// too): the collar face, the liner's shoulder, the chamber's bore and the rod's cylinder. Which
+// of the bore's and the rod's faces are in the cavity changes as the part moves: the
+// co-simulation's region control (cosim.k) switches them.
+Physical Surface("cavity_A_walls", 15) = {pistonA[], linerA[], linerBore[], pistonRodA[]};
+Physical Surface("cavity_B_walls", 16) = {pistonB[], linerB[], linerBore[], pistonRodB[]};
+Physical Surface("cavity_C_walls", 17) = {valveC[], vlinerC[], vlinerBore[], valveRodC[]};
+Physical Surface("cavity_D_walls", 18) = {valveD[], vlinerD[], vlinerBore[], valveRodD[]};
 Physical Surface("stop_A_liner", 21) = {linerA[]};
 Physical Surface("stop_B_liner", 22) = {linerB[]};
 Physical Surface("stop_C_liner", 23) = {vlinerC[]};

@@ -29,6 +29,7 @@ constexpr Field kHydraulic[] = {
     {"NAME", 20, T}, {"SSID", 10, I}, {"SYM", 10, R}, {"P0", 10, R}, {"CAV", 10, I}};
 constexpr Field kRegion[] = {
     {"AX", 10, R}, {"AY", 10, R}, {"AZ", 10, R}, {"MIN", 10, R}, {"MAX", 10, R}};
+constexpr Field kFollow[] = {{"MINP", 20, T}, {"MAXP", 20, T}};
 constexpr Field kMechanical[] = {{"NAME", 20, T}, {"PID", 10, I}, {"NSID", 10, I},
                                  {"SYM", 10, R},  {"X0", 10, R},  {"F0", 10, R}};
 constexpr Field kAxis[] = {{"AX", 10, R}, {"AY", 10, R}, {"AZ", 10, R}, {"B", 10, R}};
@@ -73,6 +74,15 @@ class Reader {
         KOPPLA_CHECK(!_config.ports.empty(),
                      "{}: no port (*COSIM_HYDRAULIC_PORT or *COSIM_MECHANICAL_PORT)",
                      path.string());
+        for (const PortConfig& p : _config.ports)
+            for (const std::string* name : {&p.regionMinPort, &p.regionMaxPort}) {
+                if (name->empty()) continue;
+                const PortConfig* other = _config.find(*name);
+                KOPPLA_CHECK(other && other->kind == PortKind::Mechanical,
+                             "{}: *COSIM_HYDRAULIC_PORT {}: the region follows '{}', which is not "
+                             "a *COSIM_MECHANICAL_PORT of this configuration",
+                             p.regionFollowWhere, p.name, *name);
+            }
     }
 
   private:
@@ -130,7 +140,7 @@ class Reader {
 
     void hydraulic(const dyna::KeywordBlock& b) {
         atLeastOne(b);
-        atMost(b, 2);
+        atMost(b, 3);
         const Card c = card(b, 0, kHydraulic);
         PortConfig p;
         p.kind = PortKind::Hydraulic;
@@ -157,6 +167,13 @@ class Reader {
             if (!(p.regionMin < p.regionMax))
                 r.fail(4, fmt::format("the cavity region needs MIN < MAX, got [{}, {}]",
                                       p.regionMin, p.regionMax));
+        }
+        if (b.cards.size() > 2 && !dyna::isBlank(b.cards[2].text)) {
+            const Card f = card(b, 2, kFollow);
+            if (!p.region) f.fail(0, "the region's bounds follow ports, but card 2 (the region) is blank");
+            p.regionMinPort = std::string(f.text(0));
+            p.regionMaxPort = std::string(f.text(1));
+            p.regionFollowWhere = f.where();
         }
         _config.ports.push_back(std::move(p));
     }
@@ -274,6 +291,8 @@ std::string toKeywordText(const CosimConfig& c, bool withConnection) {
             if (p.region)
                 out += fmt::format("{},{},{},{},{}\n", p.regionAxis[0], p.regionAxis[1],
                                    p.regionAxis[2], p.regionMin, p.regionMax);
+            if (!p.regionMinPort.empty() || !p.regionMaxPort.empty())
+                out += fmt::format("{},{}\n", p.regionMinPort, p.regionMaxPort);
         } else {
             out +=
                 fmt::format("*COSIM_MECHANICAL_PORT\n{},{},{},{},{},{}\n{},{},{},{}\n", p.name, p.part,

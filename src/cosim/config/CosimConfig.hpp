@@ -37,6 +37,9 @@ struct PortConfig {
     bool region = false;
     std::array<double, 3> regionAxis{0.0, 0.0, 0.0};
     double regionMin = 0.0, regionMax = 0.0;
+    // Card 3: the mechanical ports whose displacement moves MIN and MAX ("" : fixed), and where
+    // that card is (for the errors found once every port is read).
+    std::string regionMinPort, regionMaxPort, regionFollowWhere;
     // Mechanical: a part or a node set, the axis, the system side's position at the start.
     int part = 0, nodeSet = 0;
     std::array<double, 3> axis{1.0, 0.0, 0.0};

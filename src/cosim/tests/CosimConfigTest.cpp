@@ -45,6 +45,8 @@ s3cret
 $ NAME              SSID       SYM
 Cavity_A                 1       4.0
 1.0       0.0       0.0       0.0       0.05
+$ MINP                MAXP
+                    Piston
 *COSIM_HYDRAULIC_PORT
 Cavity_B,2,4
 *COSIM_MECHANICAL_PORT
@@ -74,6 +76,8 @@ TEST(CosimConfig, ReadsThePercussionUnitsConfiguration) {
     EXPECT_DOUBLE_EQ(a.symmetry, 4.0);
     EXPECT_TRUE(a.region);
     EXPECT_DOUBLE_EQ(a.regionMax, 0.05);
+    EXPECT_EQ(a.regionMinPort, "");       // MIN fixed
+    EXPECT_EQ(a.regionMaxPort, "Piston"); // MAX moves with the piston
     EXPECT_DOUBLE_EQ(a.start, 1e5);          // P0 blank: 1e5
     EXPECT_TRUE(a.cavitation);               // CAV blank: 1
     EXPECT_FALSE(readCosimConfig(writeFile("cav0.k", "*COSIM_HYDRAULIC_PORT\nA,1,1,1e5,0\n"
@@ -197,6 +201,15 @@ TEST(CosimConfig, BadInputNamesFileAndLine) {
     EXPECT_TRUE(has(e, "m.k") && has(e, "not the FE model")) << e;
     e = errorOf("n.k", "*COSIM_HYDRAULIC_PORT\nA,x,1\n" + control);
     EXPECT_TRUE(has(e, "n.k:2") && has(e, "SSID")) << e;
+    // Card 3: the region follows mechanical ports of this configuration, and needs a region.
+    const std::string piston = "*COSIM_MECHANICAL_PORT\nP,1,,1\n";
+    e = errorOf("o.k", "*COSIM_HYDRAULIC_PORT\nA,1,1\n1,0,0,0,0.1\n,Nope\n" + piston + control);
+    EXPECT_TRUE(has(e, "o.k:4") && has(e, "'Nope'") && has(e, "*COSIM_MECHANICAL_PORT")) << e;
+    e = errorOf("p.k", "*COSIM_HYDRAULIC_PORT\nA,1,1\n1,0,0,0,0.1\nB\n*COSIM_HYDRAULIC_PORT\nB,2,1\n" +
+                           control);
+    EXPECT_TRUE(has(e, "p.k:4") && has(e, "'B'")) << e;
+    e = errorOf("q.k", "*COSIM_HYDRAULIC_PORT\nA,1,1\n\nP\n" + piston + control);
+    EXPECT_TRUE(has(e, "q.k:4") && has(e, "card 2")) << e;
 }
 
 } // namespace

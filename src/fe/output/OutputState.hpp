@@ -16,6 +16,7 @@ struct OutputState {
     std::span<const double> positions;        // m, 3 per node
     std::span<const double> velocities;       // m/s, 3 per node
     std::span<const double> stresses;         // Pa, 6 per element (may be empty if not needed)
+    std::span<const double> vonMisesMax;      // Pa, 1 per element: the largest so far (or empty)
 };
 
 // Von Mises equivalent stress of a Cauchy stress given as xx yy zz xy yz zx, Pa.

@@ -73,6 +73,7 @@ void runLoop(const Model& model, const RunOptions& o, RunSummary& s,
         }
     }
     out.write(sv, sv.timeStep(), true);
+    s.peakStresses = out.peakStresses();
     s.solverSeconds = std::max(0.0, secondsSince(loop0) - out.seconds());
     if (s.cycles == 0) s.dtMin = 0.0;
     s.energies = sv.energies();

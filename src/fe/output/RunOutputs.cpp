@@ -1,8 +1,12 @@
 #include "fe/output/RunOutputs.hpp"
 
+#include "core/Error.hpp"
+#include "fe/load/Curve.hpp"
+
 #include <fmt/format.h>
 
 #include <chrono>
+#include <map>
 
 namespace koppla::fe {
 
@@ -25,11 +29,20 @@ RunOutputs::RunOutputs(const Model& model, const Solver& solver, const std::file
         _nodoutWriter.emplace(file("nodout.csv"), mesh, db.historyNodes);
     if (_elout.enabled() && !db.historySolids.empty())
         _eloutWriter.emplace(file("elout.csv"), mesh, db.historySolids);
-    if (_d3plot.enabled()) {
+    if (db.d3plotCurve > 0) {
+        for (const Curve& c : model.curves)
+            if (c.id == db.d3plotCurve) _d3plotCurve = &c;
+        KOPPLA_CHECK(_d3plotCurve, "*DATABASE_BINARY_D3PLOT: LCDT curve {} does not exist",
+                     db.d3plotCurve);
+    }
+    if (_d3plot.enabled() || _d3plotCurve) {
         _vtu.emplace(mesh);
         _pvd.emplace(_dir / "results.pvd");
     }
     _stresses.resize(6 * mesh.elementIds.size());
+    _vmMax.assign(mesh.elementIds.size(), 0.0);
+    _vmMaxTime.assign(mesh.elementIds.size(), 0.0);
+    _mesh = mesh;
 }
 
 void RunOutputs::write(const Solver& solver, double dt, bool final) {
@@ -37,12 +50,21 @@ void RunOutputs::write(const Solver& solver, double dt, bool final) {
     const bool glstat = _glstat.due(t) || (final && _lastGlstat < t);
     const bool nodout = _nodoutWriter && _nodout.due(t);
     const bool elout = _eloutWriter && _elout.due(t);
-    const bool vtu = _vtu && (_d3plot.due(t) || (final && _lastVtu < t));
+    const bool vtuDue = _d3plotCurve ? t >= _d3plotNext : _d3plot.due(t);
+    const bool vtu = _vtu && (vtuDue || (final && _lastVtu < t));
     if (!(glstat || nodout || elout || vtu)) return;
     const auto t0 = Clock::now();
-    if (elout || vtu) solver.elementStresses(_stresses);
+    // Stresses at every output time, glstat's too: they feed the running maximum.
+    solver.elementStresses(_stresses);
+    for (std::size_t e = 0; e < _vmMax.size(); ++e) {
+        const double vm = vonMises(_stresses.data() + 6 * e);
+        if (vm > _vmMax[e]) {
+            _vmMax[e] = vm;
+            _vmMaxTime[e] = t;
+        }
+    }
     const OutputState state{t, solver.initialPositions(), solver.positions(), solver.velocities(),
-                            _stresses};
+                            _stresses, _vmMax};
     if (glstat) {
         _glstatWriter->write(t, dt, solver.energies());
         _glstat.advance(t);
@@ -62,10 +84,33 @@ void RunOutputs::write(const Solver& solver, double dt, bool final) {
         _summary.files.push_back(name);
         _pvd->add(t, name);
         if (_pvd->size() == 1) _summary.files.push_back("results.pvd");
-        _d3plot.advance(t);
+        if (_d3plotCurve) {
+            const double interval = evaluateCurve(*_d3plotCurve, t);
+            KOPPLA_CHECK(interval > 0.0,
+                         "*DATABASE_BINARY_D3PLOT: LCDT curve {} gives the interval {} s at t = {} s "
+                         "(it must be positive)",
+                         _d3plotCurve->id, interval, t);
+            _d3plotNext = t + interval;
+        } else {
+            _d3plot.advance(t);
+        }
         _lastVtu = t;
     }
     _seconds += secondsSince(t0);
+}
+
+std::vector<PeakStress> RunOutputs::peakStresses() const {
+    std::map<int, PeakStress> byPart;
+    for (std::size_t e = 0; e < _vmMax.size(); ++e) {
+        const int part = _mesh.elementParts[e];
+        auto [it, fresh] = byPart.try_emplace(part, PeakStress{part, _mesh.elementIds[e], 0.0, 0.0});
+        if (_vmMax[e] > it->second.value)
+            it->second = {part, _mesh.elementIds[e], _vmMax[e], _vmMaxTime[e]};
+    }
+    std::vector<PeakStress> out;
+    for (const auto& [part, peak] : byPart)
+        if (peak.value > 0.0) out.push_back(peak); // not the rigid parts
+    return out;
 }
 
 double RunOutputs::glstatInterval(const Model& m) {

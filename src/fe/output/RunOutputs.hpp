@@ -27,6 +27,9 @@ class RunOutputs {
     // (the final fields). `dt`: the step that led here (glstat).
     void write(const Solver& solver, double dt, bool final);
     double seconds() const { return _seconds; } // spent writing
+    // Each part's most loaded element so far: the largest von Mises stress at the output times
+    // (every glstat, elout and VTU time), by part id.
+    std::vector<PeakStress> peakStresses() const;
 
   private:
     static double glstatInterval(const Model& m);
@@ -35,12 +38,16 @@ class RunOutputs {
     std::filesystem::path _dir;
     RunSummary& _summary;
     OutputSchedule _nodout, _elout, _glstat, _d3plot;
+    const Curve* _d3plotCurve = nullptr; // LCDT: the VTU interval over time
+    double _d3plotNext = 0.0;            // with LCDT: the next VTU time
     std::optional<GlstatWriter> _glstatWriter;
     std::optional<NodoutWriter> _nodoutWriter;
     std::optional<EloutWriter> _eloutWriter;
     std::optional<VtuWriter> _vtu;
     std::optional<PvdWriter> _pvd;
     std::vector<double> _stresses;
+    std::vector<double> _vmMax, _vmMaxTime; // per element: the largest von Mises, and when
+    MeshView _mesh;
     double _lastGlstat = -std::numeric_limits<double>::infinity();
     double _lastVtu = -std::numeric_limits<double>::infinity();
     double _seconds = 0.0;

@@ -33,7 +33,16 @@ void writeSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
     j["input_files"] = s.inputFiles;
     j["unknown_keywords"] = s.unknownKeywords;
     j["warnings"] = s.warnings;
+    if (!s.peakStresses.empty()) j["von_mises_max"] = peakStressJson(s.peakStresses);
     writeTextFile(path, j.dump(2) + "\n");
+}
+
+nlohmann::json peakStressJson(const std::vector<PeakStress>& peaks) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const PeakStress& p : peaks)
+        a.push_back({{"part", p.part}, {"element", p.element}, {"von_mises_Pa", p.value},
+                     {"time_s", p.time}});
+    return a;
 }
 
 } // namespace koppla::fe

@@ -4,12 +4,23 @@
 
 #include "fe/Solver.hpp"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 namespace koppla::fe {
+
+// A part's most loaded element: the largest von Mises stress of its elements over the run, as
+// sampled at the output times (RunOutputs).
+struct PeakStress {
+    int part = 0;
+    int element = 0;     // deck id
+    double value = 0.0;  // Pa
+    double time = 0.0;   // s, when it was reached
+};
 
 struct RunSummary {
     // "completed", "instability" (fe::Instability) or "error" (any other koppla::Error)
@@ -34,7 +45,11 @@ struct RunSummary {
     std::vector<std::string> inputFiles;      // the deck and its includes
     std::vector<std::string> unknownKeywords; // skipped by the reader
     std::vector<std::string> warnings;
+    std::vector<PeakStress> peakStresses; // one per part, by part id
 };
+
+// [{"part", "element", "von_mises_Pa", "time_s"}, ...]
+nlohmann::json peakStressJson(const std::vector<PeakStress>& peaks);
 
 // Writes the summary as JSON (keys in docs/theory/fe-output.md §1.3).
 void writeSummaryJson(const std::filesystem::path& path, const RunSummary& summary);

@@ -69,9 +69,10 @@ void VtuWriter::write(const std::filesystem::path& path, const OutputState& s) c
     const std::vector<Block> pointData = {block("Float64", "displacement", 3, displacement),
                                           block("Float64", "velocity", 3, s.velocities),
                                           block("Int32", "node_id", 1, _nodeIds)};
-    const std::vector<Block> cellData = {
+    std::vector<Block> cellData = {
         block("Float64", "stress", 6, s.stresses), block("Float64", "von_mises", 1, vm),
         block("Int32", "part_id", 1, _partIds), block("Int32", "element_id", 1, _elementIds)};
+    if (s.vonMisesMax.size() == nc) cellData.push_back(block("Float64", "von_mises_max", 1, s.vonMisesMax));
     const Block points = block("Float64", "", 3, s.positions);
     const std::vector<Block> cells = {block("Int64", "connectivity", 1, _connectivity),
                                       block("Int64", "offsets", 1, _offsets),

@@ -141,6 +141,25 @@ int Solver::addPressurePort(const PressurePortSpec& spec) {
         KOPPLA_CHECK(
             std::isfinite(p.regionMin) && std::isfinite(p.regionMax) && p.regionMin <= p.regionMax,
             "fe: {}: the cavity region [{}, {}] is empty", p.name, p.regionMin, p.regionMax);
+        const auto follower = [&](int port, const char* bound) {
+            if (port < 0) return -1;
+            KOPPLA_CHECK(port < int(s.ports.size()) &&
+                             s.ports[std::size_t(port)].kind == CouplingPort::Kind::Motion,
+                         "fe: {}: the region's {} follows port {}, which is not a motion port "
+                         "added before it",
+                         p.name, bound, port);
+            const Vec3& a = s.ports[std::size_t(port)].axis;
+            KOPPLA_CHECK(dot(a, p.regionAxis) > 1.0 - 1e-9,
+                         "fe: {}: the region's {} follows a motion port whose axis ({}, {}, {}) "
+                         "is not the region's (the same direction)",
+                         p.name, bound, a[0], a[1], a[2]);
+            return port;
+        };
+        p.regionMinPort = follower(spec.regionMinPort, "MIN");
+        p.regionMaxPort = follower(spec.regionMaxPort, "MAX");
+    } else {
+        KOPPLA_CHECK(spec.regionMinPort < 0 && spec.regionMaxPort < 0,
+                     "fe: {}: a bound follows a port, but there is no region axis", p.name);
     }
     classifyNodes(p, s.nodeBody);
     s.addPort(std::move(p));
@@ -262,7 +281,10 @@ double Solver::Impl::portFreeMobility(int n, int c) const {
 }
 
 void Solver::Impl::assemblePorts() {
+    // Motion ports first: a pressure port's region may follow their displacement.
+    for (int pass = 0; pass < 2; ++pass)
     for (CouplingPort& p : ports) {
+        if ((p.kind == CouplingPort::Kind::Pressure) != (pass == 1)) continue;
         const auto [c, Zc] = inputAt(p.input, t);
         p.state.time = t;
         p.state.c = c;
@@ -271,11 +293,14 @@ void Solver::Impl::assemblePorts() {
             std::fill(p.b.begin(), p.b.end(), 0.0);
             double area = 0.0;
             int active = 0;
+            double lo = p.regionMin, hi = p.regionMax;
+            if (p.regionMinPort >= 0) lo += ports[std::size_t(p.regionMinPort)].state.displacement;
+            if (p.regionMaxPort >= 0) hi += ports[std::size_t(p.regionMaxPort)].state.displacement;
             for (std::size_t i = 0; i < p.segments.size(); ++i) {
                 const SegmentGeometry g = segmentGeometry(p.segments[i], x.data());
                 if (p.region) {
                     const double along = dot(p.regionAxis, g.centre);
-                    if (along < p.regionMin || along > p.regionMax) continue;
+                    if (along < lo || along > hi) continue;
                 }
                 ++active;
                 area += std::sqrt(dot(g.area, g.area));

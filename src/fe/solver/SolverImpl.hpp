@@ -91,6 +91,7 @@ struct CouplingPort {
     bool region = false;
     Vec3 regionAxis{};
     double regionMin = 0.0, regionMax = 0.0;
+    int regionMinPort = -1, regionMaxPort = -1; // motion ports moving the bounds (-1: fixed)
     // Motion ports: axis, mass weights per local node; body >= 0: a rigid part (direct term).
     Vec3 axis{};
     std::vector<double> weights;

@@ -4,9 +4,12 @@
 // rigid and deformable parts, symmetry factors, shared nodes, and the cycles landing on a target.
 
 #include "FeTestSupport.hpp"
+#include "core/Error.hpp"
 #include "Tolerance.hpp"
 
 #include <gtest/gtest.h>
+
+#include <set>
 
 namespace koppla::fe {
 namespace {
@@ -383,6 +386,70 @@ TEST(FeCoupling, ActiveAreaAndForceFollowTheLandPosition) {
     for (std::size_t i = 0; i < nm.size(); ++i) lumped += nm[i];
     for (std::size_t i = 0; i < nm.size(); ++i) pz += mass * nm[i] / lumped * v[3 * i + 2];
     EXPECT_REL_NEAR(pz, impulse, 1e-9);
+}
+
+
+// A region bound that follows a moving part: the same block under a cavity whose MIN is fixed at
+// x = 10.105 mm (no cycle lands on an edge) and whose MAX, 30.205 mm at the start, moves with the block (a motion port on it:
+// a chamber's static wall wetted up to a moving collar). Row i (centre (i + 1/2) h + d) is wet
+// while (i + 1/2) h + d >= 10.1 mm and (i + 1/2) h <= 30.205 mm:
+//   A(d) = 1e-4 #{i : (i + 1/2) h <= 30.205 mm, (i + 1/2) h + d >= 10.105 mm},
+// 4 rows at the start, 6 from d = 7.605 mm on. A port following a pressure port, or one on another
+// axis, is an error.
+TEST(FeCoupling, RegionBoundFollowsAMotionPort) {
+    BlockMeshSpec spec;
+    spec.size = {0.05, 0.02, 0.02};
+    spec.divisions = {10, 2, 2};
+    BlockMesh mesh(spec);
+    Model m = makeElasticBlockModel(mesh, kRho, kE, 0.3, 1, 1.0);
+    m.materials[0].kind = Material::Kind::Rigid;
+    m.materials[0].cmo = 1;
+    m.materials[0].con1 = 2;
+    m.materials[0].con2 = 7;
+    PrescribedMotion pm;
+    pm.target = PrescribedMotion::Target::RigidPart;
+    pm.id = 1;
+    pm.dof = 1;
+    pm.curve = addConstantCurve(m, 1.0);
+    m.motions.push_back(pm);
+    const int top = addSegmentSet(m, mesh.faceSegments(BlockFace::ZMax));
+    Solver s(m);
+    MotionPortSpec ms;
+    ms.part = 1;
+    const int motion = s.addMotionPort(ms);
+    PressurePortSpec ps{top};
+    ps.regionAxis = {1.0, 0.0, 0.0};
+    ps.regionMin = 0.010105;
+    ps.regionMax = 0.030205;
+    ps.regionMaxPort = motion;
+    const int port = s.addPressurePort(ps);
+    const double h = 0.005, row = 1e-4, dt = 1e-5;
+    const auto area = [&](double d) {
+        int rows = 0;
+        for (int i = 0; i < 10; ++i) rows += (i + 0.5) * h <= 0.030205 && (i + 0.5) * h + d >= 0.010105;
+        return row * rows;
+    };
+    std::set<int> counts;
+    for (int n = 1; n <= 1500; ++n) {
+        s.setPortInput(port, PortInput::constant(1e5));
+        s.setTimeTarget(n * dt);
+        s.step();
+        const PortState st = s.portState(port);
+        ASSERT_NEAR(st.area, area(st.time), 1e-12) << "d = " << st.time;
+        counts.insert(st.activeSegments);
+    }
+    EXPECT_EQ(counts, (std::set<int>{8, 10, 12})); // 4, 5, 6 rows of 2 segments
+
+    PressurePortSpec bad{top};
+    bad.regionAxis = {1.0, 0.0, 0.0};
+    bad.regionMax = 1.0;
+    bad.regionMinPort = port; // a pressure port
+    EXPECT_THROW(s.addPressurePort(bad), Error);
+    bad.regionMinPort = motion;
+    bad.regionAxis = {0.0, 1.0, 0.0}; // not the motion port's axis
+    EXPECT_THROW(s.addPressurePort(bad), Error);
+    bad.regionAxis = {};
+    EXPECT_THROW(s.addPressurePort(bad), Error); // follows, but no region
 }
 
 } // namespace

@@ -50,7 +50,7 @@ TEST(HistoryWriters, NodoutRowsAreDisplacementAndVelocity) {
         NodoutWriter w(dir / "nodout.csv", f.mesh, std::vector<int>{13, 11});
         f.x[3 * 2 + 1] = 1.25; // node 13 moved +0.25 m in y
         f.v[3 * 2 + 2] = -3.0; // and moves at -3 m/s in z
-        w.write({0.5, f.x0, f.x, f.v, {}});
+        w.write({0.5, f.x0, f.x, f.v, {}, {}});
         EXPECT_EQ(w.rows(), 2u);
     }
     const auto l = lines(dir / "nodout.csv");
@@ -72,8 +72,8 @@ TEST(HistoryWriters, EloutRowsHaveVonMises) {
         EloutWriter w(dir / "elout.csv", f.mesh, std::vector<int>{9, 7});
         f.s[6 + 0] = -2e8; // element 9: uniaxial -200 MPa: von Mises 200 MPa
         f.s[3] = 1e6;      // element 7: pure shear xy 1 MPa: von Mises sqrt(3) MPa
-        w.write({1e-4, f.x0, f.x, f.v, f.s});
-        w.write({2e-4, f.x0, f.x, f.v, f.s});
+        w.write({1e-4, f.x0, f.x, f.v, f.s, {}});
+        w.write({2e-4, f.x0, f.x, f.v, f.s, {}});
         EXPECT_EQ(w.rows(), 4u);
     }
     const auto l = lines(dir / "elout.csv");

@@ -179,3 +179,92 @@ TEST(RunDriver, NodesNumberedAtRandomAreRenumberedAndTheOutputKeepsTheIds) {
         }
     }
 }
+
+// One cube in uniaxial strain (y and z held at every node), its faces x = 0 and x = L set moving
+// apart at -v and +v: an oscillator of the two faces' masses (m/2 each) on the spring
+// (lambda + 2 mu) A / L, omega = 2 c / L (c the plane-wave speed), strain eps = (v / c) sin(omega t).
+// The stresses are sxx = (lambda + 2 mu) eps, syy = szz = lambda eps, so von Mises 2 mu eps: the
+// summary's most loaded element reaches 2 mu v / c at t = pi / (2 omega) = pi L / (4 c).
+TEST(RunDriver, PeakStressIsTheOscillatorsAmplitude) {
+    const auto dir = tempDir("peak");
+    BlockMeshSpec spec;
+    spec.size = {0.01, 0.01, 0.01};
+    spec.divisions = {1, 1, 1};
+    const BlockMesh mesh(spec);
+    const double rho = 7850.0, E = 2.1e11, nu = 0.3, L = 0.01, v = 2.0;
+    Model m = makeElasticBlockModel(mesh, rho, E, nu, 2, 2e-6);
+    m.control.tssfac = 0.05; // omega dt = 0.09: the discrete peak within 0.1 %
+    NodeSet all{1, {}, {}}, left{2, {}, {}}, right{3, {}, {}};
+    for (const auto& n : mesh.nodes()) {
+        all.nodes.push_back(n.id);
+        (n.x[0] < 0.5 * L ? left : right).nodes.push_back(n.id);
+    }
+    m.nodeSets = {all, left, right};
+    Spc spc;
+    spc.nodeSet = 1;
+    spc.dof = {false, true, true, false, false, false};
+    m.spcs = {spc};
+    InitialVelocity a, b;
+    a.nodeSet = 2;
+    a.v = {-v, 0.0, 0.0};
+    b.nodeSet = 3;
+    b.v = {v, 0.0, 0.0};
+    m.initialVelocities = {a, b};
+    m.database.glstatDt = 1e-9; // a sample every cycle
+    RunOptions o;
+    o.outputDir = dir;
+    const RunSummary s = runModel(m, o);
+    ASSERT_EQ(s.status, "completed") << s.error;
+    const double mu = E / (2.0 * (1.0 + nu)), lambda = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
+    const double c = std::sqrt((lambda + 2.0 * mu) / rho);
+    ASSERT_EQ(s.peakStresses.size(), 1u);
+    EXPECT_EQ(s.peakStresses[0].part, m.parts.front().id);
+    EXPECT_EQ(s.peakStresses[0].element, mesh.solids().front().id);
+    EXPECT_REL_NEAR(s.peakStresses[0].value, 2.0 * mu * v / c, 2e-3);
+    // Within two cycles: the stresses at an output time are those of the cycle's force
+    // evaluation, one step back.
+    EXPECT_NEAR(s.peakStresses[0].time, std::acos(-1.0) * L / (4.0 * c), 2.0 * s.dtFirst);
+    const nlohmann::json j = nlohmann::json::parse(readTextFile(dir / "summary.json"));
+    EXPECT_REL_NEAR(j["von_mises_max"][0]["von_mises_Pa"].get<double>(), s.peakStresses[0].value, 1e-15);
+}
+
+// *DATABASE_BINARY_D3PLOT LCDT: the VTU interval follows a curve (10 us, then 30 us from
+// t = 50 us): after the state at t the next is the first cycle at or beyond t + f(t).
+TEST(RunDriver, D3plotIntervalFollowsItsCurve) {
+    const auto dir = tempDir("lcdt");
+    Model model = flyingBlock({1.0, 0.0, 0.0}, 1.5e-4);
+    model.database.d3plotDt = 0.0;
+    Curve curve;
+    curve.id = 7;
+    curve.abscissa = {0.0, 4.9e-5, 5.1e-5, 1.0};
+    curve.ordinate = {1e-5, 1e-5, 3e-5, 3e-5};
+    model.curves.push_back(curve);
+    model.database.d3plotCurve = 7;
+    RunOptions o;
+    o.outputDir = dir;
+    const RunSummary s = runModel(model, o);
+    ASSERT_EQ(s.status, "completed") << s.error;
+    const std::string pvd = readTextFile(dir / "results.pvd");
+    std::vector<double> times;
+    for (std::size_t at = pvd.find("timestep=\""); at != std::string::npos;
+         at = pvd.find("timestep=\"", at + 1))
+        times.push_back(std::stod(pvd.substr(at + 10)));
+    ASSERT_GE(times.size(), 8u);
+    EXPECT_EQ(times.front(), 0.0);
+    for (std::size_t i = 1; i + 1 < times.size(); ++i) { // the last is the final state
+        const double t = times[i - 1];
+        const double interval = t < 4.9e-5 ? 1e-5 : t > 5.1e-5 ? 3e-5 : 1e-5 + (t - 4.9e-5) * 1e-5 / 1e-6;
+        EXPECT_GE(times[i], t + interval * (1.0 - 1e-12)) << i;
+        EXPECT_LT(times[i], t + interval + s.dtFirst * 1.0001) << i;
+    }
+    EXPECT_GE(times.back(), 1.5e-4);
+
+    model.database.d3plotCurve = 8; // no such curve: a clear error, not a run without fields
+    o.outputDir = tempDir("lcdt_missing");
+    try {
+        runModel(model, o);
+        ADD_FAILURE() << "no error for a missing LCDT curve";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("LCDT curve 8 does not exist"), std::string::npos) << e.what();
+    }
+}
