@@ -30,6 +30,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
+#include <map>
 #include <random>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -394,6 +395,7 @@ int runCommand(RunCliOptions o) {
     std::string systemError;
     double simSeconds = 0.0;
     std::size_t steps = 0;
+    std::map<std::string, std::string> systemUnits; // of system.csv
     {
         std::unique_ptr<tlm::Simulation> sim;
         try {
@@ -414,7 +416,10 @@ int runCommand(RunCliOptions o) {
         // What the system side logged, also up to a failure.
         if (sim) {
             steps = sim->stepsTaken();
-            if (sim->loggedSamples() > 0) writeCsv(out / "system.csv", hmf::resultsTable(*sim));
+            if (sim->loggedSamples() > 0) {
+                writeCsv(out / "system.csv", hmf::resultsTable(*sim));
+                systemUnits = hmf::resultsUnits(*sim);
+            }
         }
     } // the FMU's instance is freed: after a failure the FE side sees the connection close
 
@@ -458,6 +463,7 @@ int runCommand(RunCliOptions o) {
                   {"fe_summary", "fe/summary.json"},
                   {"fe_log", "fe/serve.log"}};
     j["units"] = fe.contains("units") ? fe["units"] : nlohmann::json::object();
+    if (!systemUnits.empty()) j["units"]["system.csv"] = systemUnits;
     writeTextFile(out / "summary.json", j.dump(2) + "\n");
     if (!o.quiet) {
         fmt::print("system      {}: {} steps of {} s, {:.3f} s\n", system.string(), steps,

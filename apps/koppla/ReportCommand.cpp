@@ -11,6 +11,11 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cstdlib>
+#include <optional>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -29,7 +34,70 @@ struct ReportOptions {
     bool quiet = false;
     double windowAt = std::numeric_limits<double>::quiet_NaN();
     double window = 1e-3;
+    std::string select; // COLUMN=VALUE: only the rows with that value (one element of elout.csv)
 };
+
+// The SI units a writer declared for the columns of `path`: its `# units:` line (koppla's FE
+// histories), else the "units" of a run summary beside it (summary.json in its folder, as
+// `cosim run` and `fe run` write, or STEM.json, as `system run --summary` is called in the
+// main job), keyed by the file's name.
+std::map<std::string, std::string> declaredUnits(const std::filesystem::path& path, const Table& t) {
+    std::map<std::string, std::string> units;
+    {
+        std::ifstream in(path);
+        std::string line;
+        for (int i = 0; i < 4 && std::getline(in, line); ++i) {
+            const std::string_view prefix = "# units:";
+            if (line.rfind(prefix, 0) != 0) continue;
+            std::stringstream fields(line.substr(prefix.size()));
+            std::string unit;
+            for (std::size_t c = 0; std::getline(fields, unit, ','); ++c) {
+                const auto a = unit.find_first_not_of(" \t\r"), b = unit.find_last_not_of(" \t\r");
+                unit = a == std::string::npos ? "" : unit.substr(a, b - a + 1);
+                if (c < t.names.size() && !unit.empty()) units[t.names[c]] = unit;
+            }
+            return units;
+        }
+    }
+    const std::string name = path.filename().string();
+    for (const auto& summary : {path.parent_path() / "summary.json",
+                                path.parent_path() / (path.stem().string() + ".json")}) {
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(summary, ec)) continue;
+        try {
+            const nlohmann::json j = nlohmann::json::parse(readTextFile(summary));
+            if (!j.contains("units") || !j["units"].is_object() || !j["units"].contains(name)) continue;
+            for (const auto& [column, unit] : j["units"][name].items())
+                if (unit.is_string()) units[column] = unit.get<std::string>();
+            return units;
+        } catch (const std::exception&) {
+            // not a koppla summary: no units from it
+        }
+    }
+    return units;
+}
+
+// Keeps the rows whose column `name` equals `value` (--select).
+void selectRows(Table& t, const std::string& spec, const std::string& source) {
+    const auto eq = spec.find('=');
+    KOPPLA_CHECK(eq != std::string::npos && eq > 0, "--select: COLUMN=VALUE, got '{}'", spec);
+    const std::string name = spec.substr(0, eq);
+    const std::string text = spec.substr(eq + 1);
+    char* end = nullptr;
+    const double number = std::strtod(text.c_str(), &end);
+    KOPPLA_CHECK(!text.empty() && end && *end == '\0', "--select: '{}' is not a number", text);
+    const std::optional<double> value = number;
+    const auto col = t.find(name);
+    KOPPLA_CHECK(col.has_value(), "{}: --select: no column '{}'", source, name);
+    const std::vector<double> key = t.columns[*col];
+    for (auto& c : t.columns) {
+        std::size_t w = 0;
+        for (std::size_t i = 0; i < c.size(); ++i)
+            if (key[i] == *value) c[w++] = c[i];
+        c.resize(w);
+    }
+    KOPPLA_CHECK(t.rowCount() > 0, "{}: --select: no row has {} = {}", source, name, *value);
+}
 
 void reportCommand(const ReportOptions& o) {
     const auto wall0 = std::chrono::steady_clock::now();
@@ -40,6 +108,8 @@ void reportCommand(const ReportOptions& o) {
         f.source = path;
         f.label = std::filesystem::path(path).filename().string();
         f.table = readCsv(path);
+        f.units = declaredUnits(path, f.table);
+        if (!o.select.empty()) selectRows(f.table, o.select, path);
         files.push_back(std::move(f));
     }
     // Two runs saved under the same name in different folders: the legend needs the folders.
@@ -126,6 +196,9 @@ void addReportCommand(CLI::App& app) {
                     "Open the page on the window around this time, s (the paper's Figure 8: a p_A "
                     "peak; default: the whole run)");
     cmd->add_option("--window", o->window, "The window's width, s (default 1e-3)");
+    cmd->add_option("--select", o->select,
+                    "COLUMN=VALUE: plot only the rows with that value, e.g. element=12409 for one "
+                    "element of an FE history (elout.csv)");
     cmd->add_flag("-q,--quiet", o->quiet, "No summary on stdout");
     cmd->callback([o] { reportCommand(*o); });
 }

@@ -103,6 +103,7 @@ void runCommand(const RunOptions& o) {
         j["simulation_seconds"] = simSeconds;
         j["wall_seconds"] = wall;
         j["ns_per_component_step"] = nsPerComponentStep;
+        j["units"] = {{std::filesystem::path(output).filename().string(), hmf::resultsUnits(sim)}};
         writeTextFile(o.summary, j.dump(2) + "\n");
     }
     if (!o.quiet) {

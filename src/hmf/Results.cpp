@@ -18,6 +18,13 @@ Table resultsTable(const tlm::Simulation& sim) {
     return t;
 }
 
+std::map<std::string, std::string> resultsUnits(const tlm::Simulation& sim) {
+    std::map<std::string, std::string> units{{"time", "s"}};
+    for (const auto& v : sim.variables())
+        if (!v.hidden) units[v.name] = v.unit;
+    return units;
+}
+
 void writeHopsanCsv(const std::filesystem::path& path, const tlm::Simulation& sim, const ModelFile& model) {
     std::vector<const tlm::LoggedVariable*> vars;
     for (const auto& v : sim.variables()) vars.push_back(&v);

@@ -23,7 +23,7 @@ const std::vector<std::string>& defaultSignals() {
     return signals;
 }
 
-DisplayUnit displayUnit(std::string_view signal) {
+DisplayUnit displayUnit(std::string_view signal, std::string_view unit) {
     struct Known {
         std::string_view variable, unit, displayUnit;
         double scale;
@@ -58,6 +58,25 @@ DisplayUnit displayUnit(std::string_view signal) {
             d.axisLabel = fmt::format("{} [{}]", k.variable, k.displayUnit);
             return d;
         }
+    }
+    // A declared SI unit: the same display units as the node variables'.
+    struct ByUnit {
+        std::string_view unit, displayUnit;
+        double scale;
+    };
+    static constexpr ByUnit byUnit[] = {
+        {"Pa", "MPa", 1e-6}, {"m^3/s", "L/min", 6e4}, {"m", "mm", 1e3}, {"N", "kN", 1e-3},
+    };
+    if (!unit.empty() && unit != "-" && unit != "1") {
+        d.unit = unit;
+        d.displayUnit = unit;
+        for (const auto& k : byUnit)
+            if (k.unit == unit) {
+                d.displayUnit = k.displayUnit;
+                d.scale = k.scale;
+            }
+        d.axisLabel = fmt::format("{} [{}]", signal, d.displayUnit);
+        return d;
     }
     d.axisLabel = std::string(signal);
     return d;
@@ -323,7 +342,11 @@ std::string reportPayload(const std::vector<ResultFile>& files, const Options& o
     std::vector<PlotInfo> plots;
     Json jplots = Json::array();
     for (const auto& [signal, in] : chosen) {
-        const DisplayUnit unit = displayUnit(signal);
+        std::string declared; // the first file that declares the column's unit
+        for (std::size_t k : in)
+            if (const auto it = files[k].units.find(signal); it != files[k].units.end() && declared.empty())
+                declared = it->second;
+        const DisplayUnit unit = displayUnit(signal, declared);
         PlotInfo info{signal, unit.axisLabel, {}};
         Json jp;
         jp["signal"] = signal;

@@ -6,6 +6,7 @@
 #include "core/Table.hpp"
 
 #include <cstddef>
+#include <map>
 #include <span>
 #include <limits>
 #include <string>
@@ -19,6 +20,9 @@ struct ResultFile {
     std::string label;  // legend and header text, usually the file name
     std::string source; // the path as given, for error messages (label when empty)
     Table table;
+    // SI unit per column where the writer declared one (a `# units:` line, a run's summary
+    // JSON); the report shows such a column in its display unit (Pa as MPa, m as mm, ...).
+    std::map<std::string, std::string> units;
 };
 
 struct Options {
@@ -38,7 +42,8 @@ struct Options {
 const std::vector<std::string>& defaultSignals();
 
 // How a signal is shown: from the variable after the last '#', koppla's SI unit, a display unit
-// and the factor from SI to it. A variable without a known unit (`Value`) shows the signal name.
+// and the factor from SI to it; for any other column (a sensor's `Value`, an FE history's
+// `von_mises`) from its declared SI unit `unit` when given, else the signal name alone.
 struct DisplayUnit {
     std::string quantity;    // "Pressure"; empty when unknown
     std::string unit;        // SI: "Pa"; empty when unknown
@@ -46,7 +51,7 @@ struct DisplayUnit {
     double scale = 1.0;      // display value = SI value * scale
     std::string axisLabel;   // "Pressure [MPa]", or the signal name
 };
-DisplayUnit displayUnit(std::string_view signal);
+DisplayUnit displayUnit(std::string_view signal, std::string_view unit = {});
 
 // What went into the page, for the CLI's summary.
 struct SeriesInfo {

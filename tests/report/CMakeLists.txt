@@ -61,6 +61,11 @@ koppla_report_page_test(window CMD ${KOPPLA_REPORT_DATA}/reference.csv ${KOPPLA_
   --window-at 0.030 --window 0.002
   ERR_REGEX "warning: cosim.csv has no column 'p_C#out#Value': plotted from reference.csv only")
 
+# Declared units: an FE history's `# units:` line (one element selected from elout.csv), and a
+# sensor's unit from the run summary beside its CSV (sensor.json).
+koppla_report_page_test(history CMD ${KOPPLA_REPORT_DATA}/elout.csv --select element=9 --signal von_mises)
+koppla_report_page_test(declared CMD ${KOPPLA_REPORT_DATA}/sensor.csv --signal "p_A#out#Value")
+
 # Bad input: one line naming the file and the culprit, exit code 2.
 koppla_report_cli_test(bad.missing_signal 2 CMD report ${KOPPLA_REPORT_DATA}/reference.csv
   --signal "p_X#out#Value" -o bad.html
@@ -78,5 +83,9 @@ koppla_report_cli_test(bad.three_files 2 CMD report ${KOPPLA_REPORT_DATA}/refere
   ${KOPPLA_REPORT_DATA}/cosim.csv ${KOPPLA_REPORT_DATA}/cosim.csv -o bad.html)
 koppla_report_cli_test(bad.max_points 2 CMD report ${KOPPLA_REPORT_DATA}/reference.csv --max-points 3
   -o bad.html ERR_REGEX "--max-points: at least 4, got 3")
+koppla_report_cli_test(bad.select_column 2 CMD report ${KOPPLA_REPORT_DATA}/elout.csv --select node=9
+  --signal von_mises -o bad.html ERR_REGEX "elout.csv: --select: no column 'node'")
+koppla_report_cli_test(bad.select_no_row 2 CMD report ${KOPPLA_REPORT_DATA}/elout.csv --select element=8
+  --signal von_mises -o bad.html ERR_REGEX "elout.csv: --select: no row has element = 8")
 koppla_report_cli_test(bad.not_a_csv 2 CMD report ${KOPPLA_REPORT_DATA}/README.md -o bad.html
   ERR_REGEX "README.md: no numeric data")

@@ -4,7 +4,7 @@
 // warnings; no request other than the page file itself. Expected numbers come from the fixture's
 // formulas (tests/data/report/README.md) and from the CSV files, read here on their own.
 //
-//   node check_report.mjs --page P.html --scenario single|units|overlay|window --data DIR
+//   node check_report.mjs --page P.html --scenario single|units|overlay|window|history|declared --data DIR
 //        --web WEB_DIR --chromium /usr/bin/chromium [--screenshot P.png]
 import { createRequire } from 'node:module';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
@@ -244,6 +244,19 @@ try {
     await page.click('#k-reset');
     state = await settled();
     check(near(state.view[0], 0, 1e-9) && near(state.view[1], 40, 1e-9), `Full range still shows 0..40 ms: ${state.view}`);
+  } else if (args.scenario === 'history') {
+    // elout.csv --select element=9 --signal von_mises: one element's rows, its declared Pa as MPa.
+    check(JSON.stringify(state.cards.map((c) => c.axisLabel)) === JSON.stringify(['von_mises [MPa]']),
+      `axis labels: ${state.cards.map((c) => c.axisLabel)}`);
+    const vm = state.cards[0];
+    check(vm.visible[0] === 101, `element 9 only: ${vm.visible[0]} samples`);
+    check(near(vm.max[0], 100, 100 * F32) && near(vm.tmax[0], 0.5, 1e-9), `peak ${vm.max[0]} MPa at ${vm.tmax[0]} ms`);
+  } else if (args.scenario === 'declared') {
+    // sensor.csv: a Value column whose unit (Pa) only sensor.json declares.
+    check(JSON.stringify(state.cards.map((c) => c.axisLabel)) === JSON.stringify(['p_A#out#Value [MPa]']),
+      `axis labels: ${state.cards.map((c) => c.axisLabel)}`);
+    const pA = state.cards[0];
+    check(near(pA.max[0], 26, 26 * F32) && near(pA.tmax[0], 30, 1e-9), `peak ${pA.max[0]} MPa at ${pA.tmax[0]} ms`);
   } else {
     throw new Error(`unknown scenario ${args.scenario}`);
   }

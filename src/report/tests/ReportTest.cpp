@@ -124,6 +124,19 @@ TEST(DisplayUnit, UnitsFromTheVariableName) {
     EXPECT_EQ(displayUnit("Sub$Mass#P1#Force").displayUnit, "kN");
 }
 
+TEST(DisplayUnit, DeclaredUnitsOfOtherColumns) {
+    const auto p = displayUnit("p_A#out#Value", "Pa"); // a sensor: its unit from the summary
+    EXPECT_EQ(p.displayUnit, "MPa");
+    EXPECT_DOUBLE_EQ(p.scale, 1e-6);
+    EXPECT_EQ(p.axisLabel, "p_A#out#Value [MPa]");
+    EXPECT_EQ(displayUnit("von_mises", "Pa").axisLabel, "von_mises [MPa]");
+    EXPECT_DOUBLE_EQ(displayUnit("x_piston#out#Value", "m").scale, 1e3);
+    EXPECT_EQ(displayUnit("kinetic", "J").axisLabel, "kinetic [J]"); // no display unit: SI
+    EXPECT_DOUBLE_EQ(displayUnit("kinetic", "J").scale, 1.0);
+    EXPECT_EQ(displayUnit("element", "-").axisLabel, "element"); // dimensionless: no unit
+    EXPECT_EQ(displayUnit("p_A#P1#Pressure", "Pa").axisLabel, "Pressure [MPa]"); // the name first
+}
+
 TEST(DisplayUnit, SignalsWithoutAUnitShowTheirName) {
     const auto x = displayUnit("x_piston#out#Value");
     EXPECT_EQ(x.unit, "");

@@ -36,3 +36,22 @@ write('cosim.csv', 1e-5, 4001, [
   ['x_valve#out#Value', (t) => xValve(t - delta)],
   ['p_A#out#Value', (t) => pA(t - delta)],
 ]);
+
+// An FE stress history as `koppla fe run` writes it (elout.csv: a `# units:` line, one row per
+// element and time): elements 7 and 9 every 10 us over 1 ms; element 9 sxx = von Mises =
+// 100 MPa sin(pi t / 1 ms), element 7 half of that.
+{
+  const lines = ['# units: s,-,Pa,Pa,Pa,Pa,Pa,Pa,Pa', 'time,element,sxx,syy,szz,sxy,syz,szx,von_mises'];
+  for (let i = 0; i <= 100; i++) {
+    const t = i * 1e-5;
+    const s = 100e6 * Math.sin((Math.PI * t) / 1e-3);
+    for (const [id, k] of [[7, 0.5], [9, 1]]) lines.push([num(t), id, num(k * s), 0, 0, 0, 0, 0, num(k * Math.abs(s))].join(','));
+  }
+  writeFileSync(new URL('elout.csv', import.meta.url), lines.join('\n') + '\n');
+}
+
+// A sensor's output, whose unit only the run's summary declares (sensor.json, as `system run
+// --summary` writes it): p_A as in reference.csv.
+write('sensor.csv', 2e-5, 2001, [['p_A#out#Value', pA]]);
+writeFileSync(new URL('sensor.json', import.meta.url),
+  JSON.stringify({ units: { 'sensor.csv': { time: 's', 'p_A#out#Value': 'Pa' } } }, null, 2) + '\n');
