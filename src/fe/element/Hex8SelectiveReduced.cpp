@@ -99,164 +99,88 @@ void computeBlock(ElementGroup& g, int b, const KernelState& s, const DampingCoe
         KOPPLA_FE_LANES dtElement[l] *= factor;
     }
 
-    // Deviatoric part at the eight Gauss points.
+    // Deviatoric part at the eight Gauss points. Every lane loop below is free of local arrays,
+    // so that it vectorises.
     constexpr double gp = 0.57735026918962576; // 1 / sqrt(3)
     constexpr int row[3][3] = {{0, 3, 5}, {3, 1, 4}, {5, 4, 2}};
-    double F[8][3][kLanes]; // F[0], the translation mode, carries no force: not used
-    // One lane loop over the eight points, all of it in locals: the Jacobian J and the velocity
-    // gradient G (natural coordinates) from the Walsh coefficients, adj(J) = det J J^{-1},
-    // L = G adj(J) / det J, the mid-step gradient Lm = L Ainv, the rotated and updated deviatoric
-    // stress, and its contribution P = s adj(J)^T to the Walsh force sums F (kept in registers).
-    KOPPLA_FE_LANES {
-        double f10 = 0.0, f11 = 0.0, f12 = 0.0, f20 = 0.0, f21 = 0.0, f22 = 0.0, f30 = 0.0;
-        double f31 = 0.0, f32 = 0.0, f40 = 0.0, f41 = 0.0, f42 = 0.0, f50 = 0.0, f51 = 0.0;
-        double f52 = 0.0, f60 = 0.0, f61 = 0.0, f62 = 0.0, f70 = 0.0, f71 = 0.0, f72 = 0.0;
-        double wsum = 0.0;
-        for (int p = 0; p < 8; ++p) {
-            const double xi = gp * kNodeXi[p][0], eta = gp * kNodeXi[p][1], zeta = gp * kNodeXi[p][2];
-            const double ez = eta * zeta, xz = xi * zeta, xe = xi * eta;
-            double (*sp)[kLanes] =
-                reinterpret_cast<double (*)[kLanes]>(stress + std::size_t(6 * p) * kLanes);
-            const double J00 = a[1][0][l] + a[4][0][l] * eta + a[6][0][l] * zeta + a[7][0][l] * ez;
-            const double J01 = a[2][0][l] + a[4][0][l] * xi + a[5][0][l] * zeta + a[7][0][l] * xz;
-            const double J02 = a[3][0][l] + a[5][0][l] * eta + a[6][0][l] * xi + a[7][0][l] * xe;
-            const double J10 = a[1][1][l] + a[4][1][l] * eta + a[6][1][l] * zeta + a[7][1][l] * ez;
-            const double J11 = a[2][1][l] + a[4][1][l] * xi + a[5][1][l] * zeta + a[7][1][l] * xz;
-            const double J12 = a[3][1][l] + a[5][1][l] * eta + a[6][1][l] * xi + a[7][1][l] * xe;
-            const double J20 = a[1][2][l] + a[4][2][l] * eta + a[6][2][l] * zeta + a[7][2][l] * ez;
-            const double J21 = a[2][2][l] + a[4][2][l] * xi + a[5][2][l] * zeta + a[7][2][l] * xz;
-            const double J22 = a[3][2][l] + a[5][2][l] * eta + a[6][2][l] * xi + a[7][2][l] * xe;
-            const double G00 = w[1][0][l] + w[4][0][l] * eta + w[6][0][l] * zeta + w[7][0][l] * ez;
-            const double G01 = w[2][0][l] + w[4][0][l] * xi + w[5][0][l] * zeta + w[7][0][l] * xz;
-            const double G02 = w[3][0][l] + w[5][0][l] * eta + w[6][0][l] * xi + w[7][0][l] * xe;
-            const double G10 = w[1][1][l] + w[4][1][l] * eta + w[6][1][l] * zeta + w[7][1][l] * ez;
-            const double G11 = w[2][1][l] + w[4][1][l] * xi + w[5][1][l] * zeta + w[7][1][l] * xz;
-            const double G12 = w[3][1][l] + w[5][1][l] * eta + w[6][1][l] * xi + w[7][1][l] * xe;
-            const double G20 = w[1][2][l] + w[4][2][l] * eta + w[6][2][l] * zeta + w[7][2][l] * ez;
-            const double G21 = w[2][2][l] + w[4][2][l] * xi + w[5][2][l] * zeta + w[7][2][l] * xz;
-            const double G22 = w[3][2][l] + w[5][2][l] * eta + w[6][2][l] * xi + w[7][2][l] * xe;
-            const double A00 = J11 * J22 - J12 * J21;
-            const double A01 = J02 * J21 - J01 * J22;
-            const double A02 = J01 * J12 - J02 * J11;
-            const double A10 = J12 * J20 - J10 * J22;
-            const double A11 = J00 * J22 - J02 * J20;
-            const double A12 = J02 * J10 - J00 * J12;
-            const double A20 = J10 * J21 - J11 * J20;
-            const double A21 = J01 * J20 - J00 * J21;
-            const double A22 = J00 * J11 - J01 * J10;
-            const double detJ = J00 * A00 + J01 * A10 + J02 * A20;
-            const double rdet = 1.0 / detJ;
-            const double L00 = rdet * (G00 * A00 + G01 * A10 + G02 * A20);
-            const double L01 = rdet * (G00 * A01 + G01 * A11 + G02 * A21);
-            const double L02 = rdet * (G00 * A02 + G01 * A12 + G02 * A22);
-            const double L10 = rdet * (G10 * A00 + G11 * A10 + G12 * A20);
-            const double L11 = rdet * (G10 * A01 + G11 * A11 + G12 * A21);
-            const double L12 = rdet * (G10 * A02 + G11 * A12 + G12 * A22);
-            const double L20 = rdet * (G20 * A00 + G21 * A10 + G22 * A20);
-            const double L21 = rdet * (G20 * A01 + G21 * A11 + G22 * A21);
-            const double L22 = rdet * (G20 * A02 + G21 * A12 + G22 * A22);
-            const double M00 = L00 * Ainv[0][0][l] + L01 * Ainv[1][0][l] + L02 * Ainv[2][0][l];
-            const double M01 = L00 * Ainv[0][1][l] + L01 * Ainv[1][1][l] + L02 * Ainv[2][1][l];
-            const double M02 = L00 * Ainv[0][2][l] + L01 * Ainv[1][2][l] + L02 * Ainv[2][2][l];
-            const double M10 = L10 * Ainv[0][0][l] + L11 * Ainv[1][0][l] + L12 * Ainv[2][0][l];
-            const double M11 = L10 * Ainv[0][1][l] + L11 * Ainv[1][1][l] + L12 * Ainv[2][1][l];
-            const double M12 = L10 * Ainv[0][2][l] + L11 * Ainv[1][2][l] + L12 * Ainv[2][2][l];
-            const double M20 = L20 * Ainv[0][0][l] + L21 * Ainv[1][0][l] + L22 * Ainv[2][0][l];
-            const double M21 = L20 * Ainv[0][1][l] + L21 * Ainv[1][1][l] + L22 * Ainv[2][1][l];
-            const double M22 = L20 * Ainv[0][2][l] + L21 * Ainv[1][2][l] + L22 * Ainv[2][2][l];
-            // sigma <- R sigma R^T (Hughes-Winget, the element's mean rotation)
-            const double s00 = sp[0][l], s11 = sp[1][l], s22 = sp[2][l];
-            const double s01 = sp[3][l], s12 = sp[4][l], s02 = sp[5][l];
-            const double r00 = Rb[0][0][l], r01 = Rb[0][1][l], r02 = Rb[0][2][l];
-            const double r10 = Rb[1][0][l], r11 = Rb[1][1][l], r12 = Rb[1][2][l];
-            const double r20 = Rb[2][0][l], r21 = Rb[2][1][l], r22 = Rb[2][2][l];
-            const double t00 = r00 * s00 + r01 * s01 + r02 * s02;
-            const double t01 = r00 * s01 + r01 * s11 + r02 * s12;
-            const double t02 = r00 * s02 + r01 * s12 + r02 * s22;
-            const double t10 = r10 * s00 + r11 * s01 + r12 * s02;
-            const double t11 = r10 * s01 + r11 * s11 + r12 * s12;
-            const double t12 = r10 * s02 + r11 * s12 + r12 * s22;
-            const double t20 = r20 * s00 + r21 * s01 + r22 * s02;
-            const double t21 = r20 * s01 + r21 * s11 + r22 * s12;
-            const double t22 = r20 * s02 + r21 * s12 + r22 * s22;
-            const double o0 = t00 * r00 + t01 * r01 + t02 * r02;
-            const double o1 = t10 * r10 + t11 * r11 + t12 * r12;
-            const double o2 = t20 * r20 + t21 * r21 + t22 * r22;
-            const double o3 = t00 * r10 + t01 * r11 + t02 * r12;
-            const double o4 = t10 * r20 + t11 * r21 + t12 * r22;
-            const double o5 = t20 * r00 + t21 * r01 + t22 * r02;
-            const double tr3 = (M00 + M11 + M22) / 3.0;
-            const double d0 = M00 - tr3, d1 = M11 - tr3, d2 = M22 - tr3;
-            const double d3 = 0.5 * (M01 + M10), d4 = 0.5 * (M12 + M21), d5 = 0.5 * (M20 + M02);
+    double F[8][3][kLanes] = {};
+    for (int p = 0; p < 8; ++p) {
+        const double xi = gp * kNodeXi[p][0], eta = gp * kNodeXi[p][1], zeta = gp * kNodeXi[p][2];
+        MatrixLanes J, G, A, L, Lm; // A: the adjugate det J J^{-1}
+        Lanes detJ, rdet;
+        for (int c = 0; c < 3; ++c) KOPPLA_FE_LANES {
+                J[c][0][l] = a[1][c][l] + a[4][c][l] * eta + a[6][c][l] * zeta + a[7][c][l] * eta * zeta;
+                J[c][1][l] = a[2][c][l] + a[4][c][l] * xi + a[5][c][l] * zeta + a[7][c][l] * xi * zeta;
+                J[c][2][l] = a[3][c][l] + a[5][c][l] * eta + a[6][c][l] * xi + a[7][c][l] * xi * eta;
+                G[c][0][l] = w[1][c][l] + w[4][c][l] * eta + w[6][c][l] * zeta + w[7][c][l] * eta * zeta;
+                G[c][1][l] = w[2][c][l] + w[4][c][l] * xi + w[5][c][l] * zeta + w[7][c][l] * xi * zeta;
+                G[c][2][l] = w[3][c][l] + w[5][c][l] * eta + w[6][c][l] * xi + w[7][c][l] * xi * eta;
+            }
+        KOPPLA_FE_LANES {
+            const double j00 = J[0][0][l], j01 = J[0][1][l], j02 = J[0][2][l];
+            const double j10 = J[1][0][l], j11 = J[1][1][l], j12 = J[1][2][l];
+            const double j20 = J[2][0][l], j21 = J[2][1][l], j22 = J[2][2][l];
+            A[0][0][l] = j11 * j22 - j12 * j21;
+            A[0][1][l] = j02 * j21 - j01 * j22;
+            A[0][2][l] = j01 * j12 - j02 * j11;
+            A[1][0][l] = j12 * j20 - j10 * j22;
+            A[1][1][l] = j00 * j22 - j02 * j20;
+            A[1][2][l] = j02 * j10 - j00 * j12;
+            A[2][0][l] = j10 * j21 - j11 * j20;
+            A[2][1][l] = j01 * j20 - j00 * j21;
+            A[2][2][l] = j00 * j11 - j01 * j10;
+            const double det = j00 * A[0][0][l] + j01 * A[1][0][l] + j02 * A[2][0][l];
+            detJ[l] = det;
+            rdet[l] = 1.0 / det;
+        }
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+                KOPPLA_FE_LANES L[i][j][l] = rdet[l] * (G[i][0][l] * A[0][j][l] + G[i][1][l] * A[1][j][l] + G[i][2][l] * A[2][j][l]);
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+                KOPPLA_FE_LANES Lm[i][j][l] = L[i][0][l] * Ainv[0][j][l] + L[i][1][l] * Ainv[1][j][l] + L[i][2][l] * Ainv[2][j][l];
+        double (*sp)[kLanes] = reinterpret_cast<double (*)[kLanes]>(stress + std::size_t(6 * p) * kLanes);
+        rotateStress(Rb, sp);
+        KOPPLA_FE_LANES {
+            const double tr3 = (Lm[0][0][l] + Lm[1][1][l] + Lm[2][2][l]) / 3.0;
+            const double d0 = Lm[0][0][l] - tr3, d1 = Lm[1][1][l] - tr3, d2 = Lm[2][2][l] - tr3;
+            const double d3 = 0.5 * (Lm[0][1][l] + Lm[1][0][l]), d4 = 0.5 * (Lm[1][2][l] + Lm[2][1][l]),
+                         d5 = 0.5 * (Lm[2][0][l] + Lm[0][2][l]);
             const double k = dt * twoMu;
-            const double n0 = o0 + k * d0, n1 = o1 + k * d1, n2 = o2 + k * d2, n3 = o3 + k * d3,
-                         n4 = o4 + k * d4, n5 = o5 + k * d5;
+            const double o0 = sp[0][l], o1 = sp[1][l], o2 = sp[2][l], o3 = sp[3][l], o4 = sp[4][l], o5 = sp[5][l];
+            const double n0 = o0 + k * d0, n1 = o1 + k * d1, n2 = o2 + k * d2, n3 = o3 + k * d3, n4 = o4 + k * d4,
+                         n5 = o5 + k * d5;
             sp[0][l] = n0;
             sp[1][l] = n1;
             sp[2][l] = n2;
             sp[3][l] = n3;
             sp[4][l] = n4;
             sp[5][l] = n5;
-            wsum += 0.5 * dt *
+            work[l] = 0.5 * dt *
                       ((o0 + n0) * d0 + (o1 + n1) * d1 + (o2 + n2) * d2 +
                        2.0 * ((o3 + n3) * d3 + (o4 + n4) * d4 + (o5 + n5) * d5)) *
-                      detJ * detB[l];
-            // P = s adj(J)^T: P_ik = sum_j s_ij adj_kj; then the Walsh sums.
-            const double P00 = n0 * A00 + n3 * A01 + n5 * A02;
-            const double P01 = n0 * A10 + n3 * A11 + n5 * A12;
-            const double P02 = n0 * A20 + n3 * A21 + n5 * A22;
-            f10 += P00;
-            f20 += P01;
-            f30 += P02;
-            f40 += eta * P00 + xi * P01;
-            f50 += zeta * P01 + eta * P02;
-            f60 += zeta * P00 + xi * P02;
-            f70 += ez * P00 + xz * P01 + xe * P02;
-            const double P10 = n3 * A00 + n1 * A01 + n4 * A02;
-            const double P11 = n3 * A10 + n1 * A11 + n4 * A12;
-            const double P12 = n3 * A20 + n1 * A21 + n4 * A22;
-            f11 += P10;
-            f21 += P11;
-            f31 += P12;
-            f41 += eta * P10 + xi * P11;
-            f51 += zeta * P11 + eta * P12;
-            f61 += zeta * P10 + xi * P12;
-            f71 += ez * P10 + xz * P11 + xe * P12;
-            const double P20 = n5 * A00 + n4 * A01 + n2 * A02;
-            const double P21 = n5 * A10 + n4 * A11 + n2 * A12;
-            const double P22 = n5 * A20 + n4 * A21 + n2 * A22;
-            f12 += P20;
-            f22 += P21;
-            f32 += P22;
-            f42 += eta * P20 + xi * P21;
-            f52 += zeta * P21 + eta * P22;
-            f62 += zeta * P20 + xi * P22;
-            f72 += ez * P20 + xz * P21 + xe * P22;
+                      detJ[l] * detB[l];
         }
-        F[1][0][l] = f10;
-        F[1][1][l] = f11;
-        F[1][2][l] = f12;
-        F[2][0][l] = f20;
-        F[2][1][l] = f21;
-        F[2][2][l] = f22;
-        F[3][0][l] = f30;
-        F[3][1][l] = f31;
-        F[3][2][l] = f32;
-        F[4][0][l] = f40;
-        F[4][1][l] = f41;
-        F[4][2][l] = f42;
-        F[5][0][l] = f50;
-        F[5][1][l] = f51;
-        F[5][2][l] = f52;
-        F[6][0][l] = f60;
-        F[6][1][l] = f61;
-        F[6][2][l] = f62;
-        F[7][0][l] = f70;
-        F[7][1][l] = f71;
-        F[7][2][l] = f72;
-        work[l] = wsum;
+        eInternal += laneSum(weight, work);
+        // P = det J s J^{-T} = s adj(J)^T: P_ik = sum_j s_ij adj_kj; then the Walsh sums.
+        for (int i = 0; i < 3; ++i) {
+            const double* s0 = sp[row[i][0]];
+            const double* s1 = sp[row[i][1]];
+            const double* s2 = sp[row[i][2]];
+            KOPPLA_FE_LANES {
+                const double P0 = s0[l] * A[0][0][l] + s1[l] * A[0][1][l] + s2[l] * A[0][2][l];
+                const double P1 = s0[l] * A[1][0][l] + s1[l] * A[1][1][l] + s2[l] * A[1][2][l];
+                const double P2 = s0[l] * A[2][0][l] + s1[l] * A[2][1][l] + s2[l] * A[2][2][l];
+                F[1][i][l] += P0;
+                F[2][i][l] += P1;
+                F[3][i][l] += P2;
+                F[4][i][l] += eta * P0 + xi * P1;
+                F[5][i][l] += zeta * P1 + eta * P2;
+                F[6][i][l] += zeta * P0 + xi * P2;
+                F[7][i][l] += eta * zeta * P0 + xi * zeta * P1 + xi * eta * P2;
+            }
+        }
     }
-    eInternal += laneSum(weight, work);
 
     double fNode[8][3][kLanes];
     for (int i = 0; i < 3; ++i) {

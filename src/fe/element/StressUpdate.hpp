@@ -118,29 +118,11 @@ KOPPLA_FE_INLINE double contract(const double s[6], const double d[6]) {
 KOPPLA_FE_INLINE void updateHooke(const MatrixLanes& R, const StressLanes& d, double dt, double lambda,
                                    double twoMu, double decay, double gain, double (*sg)[kLanes],
                                    Lanes& work) {
-    KOPPLA_FE_LANES { // the rotation of rotateStress() and the update in one lane loop
-        const double s00 = sg[0][l], s11 = sg[1][l], s22 = sg[2][l];
-        const double s01 = sg[3][l], s12 = sg[4][l], s02 = sg[5][l];
-        const double r00 = R[0][0][l], r01 = R[0][1][l], r02 = R[0][2][l];
-        const double r10 = R[1][0][l], r11 = R[1][1][l], r12 = R[1][2][l];
-        const double r20 = R[2][0][l], r21 = R[2][1][l], r22 = R[2][2][l];
-        const double t00 = r00 * s00 + r01 * s01 + r02 * s02;
-        const double t01 = r00 * s01 + r01 * s11 + r02 * s12;
-        const double t02 = r00 * s02 + r01 * s12 + r02 * s22;
-        const double t10 = r10 * s00 + r11 * s01 + r12 * s02;
-        const double t11 = r10 * s01 + r11 * s11 + r12 * s12;
-        const double t12 = r10 * s02 + r11 * s12 + r12 * s22;
-        const double t20 = r20 * s00 + r21 * s01 + r22 * s02;
-        const double t21 = r20 * s01 + r21 * s11 + r22 * s12;
-        const double t22 = r20 * s02 + r21 * s12 + r22 * s22;
-        const double o0 = t00 * r00 + t01 * r01 + t02 * r02;
-        const double o1 = t10 * r10 + t11 * r11 + t12 * r12;
-        const double o2 = t20 * r20 + t21 * r21 + t22 * r22;
-        const double o3 = t00 * r10 + t01 * r11 + t02 * r12;
-        const double o4 = t10 * r20 + t11 * r21 + t12 * r22;
-        const double o5 = t20 * r00 + t21 * r01 + t22 * r02;
+    rotateStress(R, sg);
+    KOPPLA_FE_LANES {
         const double d0 = d[0][l], d1 = d[1][l], d2 = d[2][l], d3 = d[3][l], d4 = d[4][l], d5 = d[5][l];
         const double lt = lambda * (d0 + d1 + d2);
+        const double o0 = sg[0][l], o1 = sg[1][l], o2 = sg[2][l], o3 = sg[3][l], o4 = sg[4][l], o5 = sg[5][l];
         const double n0 = decay * o0 + gain * (twoMu * d0 + lt);
         const double n1 = decay * o1 + gain * (twoMu * d1 + lt);
         const double n2 = decay * o2 + gain * (twoMu * d2 + lt);
