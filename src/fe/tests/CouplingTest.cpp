@@ -331,6 +331,34 @@ TEST(FeCoupling, CyclesLandOnTheTarget) {
     EXPECT_EQ(s.stepLimit(), StepLimit::Target);
 }
 
+// A rigid 50 x 20 x 20 mm block (10 x 2 x 2 elements) sliding along x at v = 1 m/s (prescribed,
+// y and the rotations held), its top face (z = 20 mm) segment set `top`.
+struct SlidingBlock {
+    BlockMesh mesh{[] {
+        BlockMeshSpec spec;
+        spec.size = {0.05, 0.02, 0.02};
+        spec.divisions = {10, 2, 2};
+        return spec;
+    }()};
+    Model model = makeModel();
+    int top = addSegmentSet(model, mesh.faceSegments(BlockFace::ZMax));
+
+    Model makeModel() const {
+        Model m = makeElasticBlockModel(mesh, kRho, kE, 0.3, 1, 1.0);
+        m.materials[0].kind = Material::Kind::Rigid;
+        m.materials[0].cmo = 1;
+        m.materials[0].con1 = 2; // y held
+        m.materials[0].con2 = 7; // no rotation
+        PrescribedMotion pm;
+        pm.target = PrescribedMotion::Target::RigidPart;
+        pm.id = 1;
+        pm.dof = 1;
+        pm.curve = addConstantCurve(m, 1.0);
+        m.motions.push_back(pm);
+        return m;
+    }
+};
+
 // On/off tracking: a rigid block slides along x at v = 1 m/s (prescribed) under a cavity fixed in
 // space, x in [0, 30.205 mm] (no cycle lands on an edge), that wets its top face (ten rows of
 // segments, h = 5 mm, each row 1e-4 m^2). A row carries pressure while its centre x_i + d lies
@@ -339,22 +367,9 @@ TEST(FeCoupling, CyclesLandOnTheTarget) {
 // and the force -p A(d) along z is all that acts across x, so the body's z momentum is
 // -p sum_k A(d_k) dt_k (closed form of the staircase, each cycle at its d_k = v t_k).
 TEST(FeCoupling, ActiveAreaAndForceFollowTheLandPosition) {
-    BlockMeshSpec spec;
-    spec.size = {0.05, 0.02, 0.02};
-    spec.divisions = {10, 2, 2};
-    BlockMesh mesh(spec);
-    Model m = makeElasticBlockModel(mesh, kRho, kE, 0.3, 1, 1.0);
-    m.materials[0].kind = Material::Kind::Rigid;
-    m.materials[0].cmo = 1;
-    m.materials[0].con1 = 2; // y held
-    m.materials[0].con2 = 7; // no rotation
-    PrescribedMotion pm;
-    pm.target = PrescribedMotion::Target::RigidPart;
-    pm.id = 1;
-    pm.dof = 1;
-    pm.curve = addConstantCurve(m, 1.0);
-    m.motions.push_back(pm);
-    const int top = addSegmentSet(m, mesh.faceSegments(BlockFace::ZMax));
+    SlidingBlock block;
+    const Model& m = block.model;
+    const int top = block.top;
     Solver s(m);
     PressurePortSpec ps{top};
     ps.regionAxis = {1.0, 0.0, 0.0};
@@ -390,29 +405,16 @@ TEST(FeCoupling, ActiveAreaAndForceFollowTheLandPosition) {
 
 
 // A region bound that follows a moving part: the same block under a cavity whose MIN is fixed at
-// x = 10.105 mm (no cycle lands on an edge) and whose MAX, 30.205 mm at the start, moves with the block (a motion port on it:
-// a chamber's static wall wetted up to a moving collar). Row i (centre (i + 1/2) h + d) is wet
-// while (i + 1/2) h + d >= 10.1 mm and (i + 1/2) h <= 30.205 mm:
+// x = 10.105 mm (no cycle lands on an edge) and whose MAX, 30.205 mm at the start, moves with the
+// block (a motion port on it: a chamber's static wall wetted up to a moving collar). Row i
+// (centre (i + 1/2) h + d) is wet while (i + 1/2) h + d >= 10.105 mm and (i + 1/2) h <= 30.205 mm:
 //   A(d) = 1e-4 #{i : (i + 1/2) h <= 30.205 mm, (i + 1/2) h + d >= 10.105 mm},
 // 4 rows at the start, 6 from d = 7.605 mm on. A port following a pressure port, or one on another
 // axis, is an error.
 TEST(FeCoupling, RegionBoundFollowsAMotionPort) {
-    BlockMeshSpec spec;
-    spec.size = {0.05, 0.02, 0.02};
-    spec.divisions = {10, 2, 2};
-    BlockMesh mesh(spec);
-    Model m = makeElasticBlockModel(mesh, kRho, kE, 0.3, 1, 1.0);
-    m.materials[0].kind = Material::Kind::Rigid;
-    m.materials[0].cmo = 1;
-    m.materials[0].con1 = 2;
-    m.materials[0].con2 = 7;
-    PrescribedMotion pm;
-    pm.target = PrescribedMotion::Target::RigidPart;
-    pm.id = 1;
-    pm.dof = 1;
-    pm.curve = addConstantCurve(m, 1.0);
-    m.motions.push_back(pm);
-    const int top = addSegmentSet(m, mesh.faceSegments(BlockFace::ZMax));
+    SlidingBlock block;
+    const Model& m = block.model;
+    const int top = block.top;
     Solver s(m);
     MotionPortSpec ms;
     ms.part = 1;
