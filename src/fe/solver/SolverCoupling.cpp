@@ -281,10 +281,9 @@ double Solver::Impl::portFreeMobility(int n, int c) const {
 }
 
 void Solver::Impl::assemblePorts() {
-    // Motion ports first: a pressure port's region may follow their displacement.
-    for (int pass = 0; pass < 2; ++pass)
+    // In the order added: a motion port that a pressure port's region follows was added before
+    // it (addPressurePort checks), so its displacement is this cycle's.
     for (CouplingPort& p : ports) {
-        if ((p.kind == CouplingPort::Kind::Pressure) != (pass == 1)) continue;
         const auto [c, Zc] = inputAt(p.input, t);
         p.state.time = t;
         p.state.c = c;
