@@ -49,21 +49,11 @@ double secondsSince(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// SIGINT/SIGTERM: the run stops after the current step with its output complete.
-std::atomic<int> gSignal{0};
-extern "C" void onSignal(int signal) {
-    gSignal.store(signal);
-}
+// SIGINT/SIGTERM (Terminal.hpp): the run stops after the current step with its output complete;
+// the link's blocking waits see the flag too.
 void catchSignals() {
-    link::setInterruptFlag(&gSignal);
-    struct sigaction sa {};
-    sa.sa_handler = onSignal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
-}
-int signalExitCode() {
-    return gSignal.load() == SIGINT ? 130 : 143;
+    catchStopSignals();
+    link::setInterruptFlag(&stopSignal());
 }
 
 // "ADDR:PORT" (or ":PORT", or "PORT") -> address, port.
@@ -168,7 +158,7 @@ int serveCommand(const ServeCliOptions& o) {
         if (!o.quiet) fmt::print("listening   {}:{}\n", address, port);
         std::fflush(stdout);
     };
-    so.stopRequested = [] { return gSignal.load() != 0; };
+    so.stopRequested = [] { return stopRequested(); };
     const auto& c = config.control;
     ProgressLine line(c.start, c.stop, c.dt);
     so.progress = [&](double t) { line.update((t - c.start) / (c.stop - c.start)); };
@@ -182,7 +172,7 @@ int serveCommand(const ServeCliOptions& o) {
                    s.wallSeconds, s.solverSeconds, s.waitSeconds, s.outputSeconds);
         fmt::print("output      {}: {} files\n", o.output, s.files.size());
     }
-    if (s.status == "interrupted") return signalExitCode();
+    if (s.status == "interrupted") return stopExitCode();
     return 0;
 }
 
@@ -395,18 +385,17 @@ int runCommand(RunCliOptions o) {
     std::string systemError;
     double simSeconds = 0.0;
     std::size_t steps = 0;
+    double reached = s.startTime; // the system side's time at the end
     std::map<std::string, std::string> systemUnits; // of system.csv
     {
         std::unique_ptr<tlm::Simulation> sim;
         try {
             sim = std::make_unique<tlm::Simulation>(*model.system, s, logger);
             sim->initialize();
+            sim->setStopFlag(&stopSignal()); // a signal: stop after this step, then BYE
             ProgressLine line(s.startTime, s.stopTime, s.timestep);
             const auto sim0 = Clock::now();
-            sim->run([&](double f) {
-                line.update(f);
-                if (gSignal.load() != 0) throw Error("interrupted (signal)");
-            });
+            sim->run([&](double f) { line.update(f); });
             simSeconds = secondsSince(sim0);
             line.finish();
             sim->finalize(); // the FMU says BYE
@@ -416,6 +405,7 @@ int runCommand(RunCliOptions o) {
         // What the system side logged, also up to a failure.
         if (sim) {
             steps = sim->stepsTaken();
+            reached = sim->time();
             if (sim->loggedSamples() > 0) {
                 writeCsv(out / "system.csv", hmf::resultsTable(*sim));
                 systemUnits = hmf::resultsUnits(*sim);
@@ -433,8 +423,10 @@ int runCommand(RunCliOptions o) {
     nlohmann::json j;
     const std::string feStatus = fe.value("status", std::string("unknown"));
     const bool ok = systemError.empty() && ended && child.status() == 0 && feStatus == "completed";
-    j["status"] = ok ? "completed" : gSignal.load() ? "interrupted" : "failed";
-    if (!systemError.empty())
+    j["status"] = stopRequested() ? "interrupted" : ok ? "completed" : "failed";
+    if (stopRequested() && systemError.empty() && ok)
+        j["error"] = fmt::format("interrupted by signal {} at t = {} s", stopSignal().load(), reached);
+    else if (!systemError.empty())
         j["error"] = systemError;
     else if (!ok)
         j["error"] = fe.value("error", child.lastLog());
@@ -447,6 +439,7 @@ int runCommand(RunCliOptions o) {
     j["system_step_s"] = config.control.dt;
     j["start_time_s"] = s.startTime;
     j["stop_time_s"] = s.stopTime;
+    j["time_s"] = reached;
     j["steps"] = steps;
     j["fe_threads"] = fe.value("threads", threads);
     j["wall_seconds"] = secondsSince(wall0);
@@ -475,7 +468,7 @@ int runCommand(RunCliOptions o) {
                    1e6 * j["exchange_latency_p99_s"].get<double>());
         fmt::print("output      {} (system.csv, fe/, summary.json)\n", out.string());
     }
-    if (gSignal.load() != 0) return signalExitCode();
+    if (stopRequested()) return stopExitCode();
     if (!systemError.empty()) throw Error(systemError);
     if (!ok) throw Error(fmt::format("the FE side failed: {}", j.value("error", std::string("?"))));
     return 0;

@@ -74,7 +74,8 @@ std::string inDeck(const dyna::DeckResult& deck, const std::string& path, const 
     return fmt::format("{}: {}", path, what);
 }
 
-void runCommand(const FeOptions& o) {
+int runCommand(const FeOptions& o) {
+    catchStopSignals();
     KOPPLA_CHECK(o.threads >= 1, "--threads: expected a positive number, got {}", o.threads);
     KOPPLA_CHECK(!o.endTime || (std::isfinite(*o.endTime) && *o.endTime > 0.0),
                  "--end-time: expected a positive time in s");
@@ -91,6 +92,7 @@ void runCommand(const FeOptions& o) {
     ro.warnings = deck.warnings;
     ProgressBar bar("fe run");
     ro.progress = [&](double f) { bar.update(f); };
+    ro.stopRequested = [] { return stopRequested(); };
     fe::RunSummary s;
     try {
         s = fe::runModel(deck.model, ro);
@@ -99,8 +101,10 @@ void runCommand(const FeOptions& o) {
         throw Error(inDeck(deck, o.deck, e.what()));
     }
     bar.finish();
-    if (o.quiet) return;
+    const int exit = s.status == "interrupted" ? stopExitCode() : 0;
+    if (o.quiet) return exit;
     fmt::print("deck        {}\n", o.deck);
+    if (s.status == "interrupted") fmt::print("status      {} (a signal)\n", s.error);
     fmt::print("model       {} nodes, {} elements\n", s.nodes, s.elements);
     fmt::print(
         "run         {:g} s in {} cycles, dt {:.4g} s first, {:.4g} s smallest, {} thread(s)\n",
@@ -117,6 +121,7 @@ void runCommand(const FeOptions& o) {
     fmt::print("output      {}: {} files\n", o.output, s.files.size());
     if (!s.unknownKeywords.empty())
         fmt::print("skipped     {}\n", fmt::join(s.unknownKeywords, ", "));
+    return exit;
 }
 
 const char* kindName(bool rigid) {
@@ -361,7 +366,7 @@ void addFeCommands(CLI::App& app, int& exitCode) {
     run->add_option("--end-time", o->endTime, "End time in s (overrides ENDTIM)");
     run->add_flag("-q,--quiet", o->quiet, "Print nothing but errors");
     run->add_flag("-v,--verbose", o->verbose, "Also print informational messages");
-    run->callback([o] { runCommand(*o); });
+    run->callback([o, &exitCode] { exitCode = runCommand(*o); });
 
     auto* check = fe->add_subcommand("check", "Model statistics, critical time step, element "
                                               "quality, mass and segment set areas of a deck");

@@ -59,9 +59,28 @@ void runCommand(const FmuRunOptions& o) {
                                 *result.endedByFmuAt));
     for (const auto& name : result.skipped)
         logger.warning(fmt::format("{}: String output '{}' is not in the CSV", o.fmu, name));
-    fmi::writeSimulationCsv(o.output, result,
-                            fmt::format("koppla fmu run {}: {} s to {} s, step {} s", o.fmu,
-                                        e.startTime, e.stopTime, e.stepSize));
+    fmi::writeSimulationCsv(o.output, result);
+    // The run's summary beside the CSV (STEM.json): what ran, and the columns' units.
+    std::filesystem::path summary = o.output;
+    summary.replace_extension(".json");
+    {
+        nlohmann::json j;
+        j["status"] = "completed";
+        j["fmu"] = o.fmu;
+        j["model_name"] = md.modelName;
+        j["results"] = o.output;
+        j["start_time"] = e.startTime;
+        j["stop_time"] = e.stopTime;
+        j["step_size"] = e.stepSize;
+        j["steps"] = result.steps;
+        if (result.endedByFmuAt) j["ended_by_fmu_at"] = *result.endedByFmuAt;
+        j["simulation_seconds"] = simSeconds;
+        nlohmann::json units = nlohmann::json::object();
+        for (std::size_t k = 0; k < result.units.size() && k < result.table.names.size(); ++k)
+            units[result.table.names[k]] = result.units[k];
+        j["units"] = {{std::filesystem::path(o.output).filename().string(), units}};
+        writeTextFile(summary, j.dump(2) + "\n");
+    }
     if (!o.quiet) {
         const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
         fmt::print("fmu         {} ('{}', FMI {})\n", o.fmu, md.modelName, md.fmiVersion);
@@ -70,8 +89,8 @@ void runCommand(const FmuRunOptions& o) {
                    result.endedByFmuAt
                        ? fmt::format(" (the FMU ended the run at {} s)", *result.endedByFmuAt)
                        : "");
-        fmt::print("results     {} ({} rows, {} outputs)\n", o.output, result.table.rowCount(),
-                   result.table.columnCount() - 1);
+        fmt::print("results     {} ({} rows, {} outputs), summary {}\n", o.output,
+                   result.table.rowCount(), result.table.columnCount() - 1, summary.string());
         fmt::print("time        {:.4f} s simulation, {:.3f} s in all\n", simSeconds, wall);
     }
 }

@@ -50,8 +50,19 @@ hmf::ModelFile load(const std::string& path, const std::vector<std::string>& set
     return hmf::loadModel(path, options);
 }
 
-void runCommand(const RunOptions& o) {
+// The summary beside the results: STEM.json for STEM.csv (or --summary).
+std::filesystem::path summaryPath(const RunOptions& o, const std::string& output) {
+    if (!o.summary.empty()) return o.summary;
+    std::filesystem::path p = output;
+    return p.replace_extension(".json");
+}
+
+// Runs to the stop time, or to a signal (then "interrupted", exit 130/143), or to an error after
+// the start (then "failed": a non-finite state, a component's error). Whatever was logged is
+// written in every case, and the summary says how the run ended.
+int runCommand(const RunOptions& o) {
     const auto wall0 = Clock::now();
+    catchStopSignals();
     const Logger logger = stderrLogger(o.verbose);
     hmf::ModelFile model = load(o.model, o.sets, logger);
     auto& s = model.settings;
@@ -73,12 +84,20 @@ void runCommand(const RunOptions& o) {
     inModel([&] { simPtr = std::make_unique<tlm::Simulation>(*model.system, s, logger); });
     tlm::Simulation& sim = *simPtr;
     inModel([&] { sim.initialize(); });
+    sim.setStopFlag(&stopSignal());
     ProgressBar bar("simulating");
     const auto sim0 = Clock::now();
-    sim.run([&](double f) { bar.update(f); });
+    std::string status = "completed", error;
+    try {
+        sim.run([&](double f) { bar.update(f); });
+        if (sim.interrupted()) status = "interrupted";
+        sim.finalize();
+    } catch (const Error& e) {
+        status = "failed";
+        error = fmt::format("{}: {}", o.model, e.what());
+    }
     const double simSeconds = secondsSince(sim0);
     bar.finish();
-    sim.finalize();
 
     const std::string output = o.output.empty() ? "results.csv" : o.output;
     if (o.format == "hopsan") hmf::writeHopsanCsv(output, sim, model);
@@ -89,14 +108,18 @@ void runCommand(const RunOptions& o) {
         sim.stepsTaken() && sim.componentCount()
             ? simSeconds * 1e9 / double(sim.stepsTaken()) / double(sim.componentCount())
             : 0.0;
-    if (!o.summary.empty()) {
+    const std::filesystem::path summary = summaryPath(o, output);
+    {
         nlohmann::json j;
+        j["status"] = status;
+        if (!error.empty()) j["error"] = error;
         j["model"] = o.model;
         j["results"] = output;
         j["steps"] = sim.stepsTaken();
         j["components"] = sim.componentCount();
         j["start_time"] = s.startTime;
         j["stop_time"] = s.stopTime;
+        j["time"] = sim.time(); // reached
         j["timestep"] = s.timestep;
         j["samples"] = sim.loggedSamples();
         j["variables"] = sim.variables().size();
@@ -104,17 +127,21 @@ void runCommand(const RunOptions& o) {
         j["wall_seconds"] = wall;
         j["ns_per_component_step"] = nsPerComponentStep;
         j["units"] = {{std::filesystem::path(output).filename().string(), hmf::resultsUnits(sim)}};
-        writeTextFile(o.summary, j.dump(2) + "\n");
+        writeTextFile(summary, j.dump(2) + "\n");
     }
     if (!o.quiet) {
         fmt::print("model       {}\n", o.model);
-        fmt::print("simulated   {} s to {} s, step {} s: {} steps, {} components\n", s.startTime,
-                   s.stopTime, s.timestep, sim.stepsTaken(), sim.componentCount());
-        fmt::print("results     {} ({} samples, {} variables)\n", output, sim.loggedSamples(),
-                   sim.variables().size());
+        fmt::print("simulated   {} s to {} s, step {} s: {} steps, {} components{}\n", s.startTime,
+                   status == "completed" ? s.stopTime : sim.time(), s.timestep, sim.stepsTaken(),
+                   sim.componentCount(), status == "completed" ? "" : fmt::format(" ({})", status));
+        fmt::print("results     {} ({} samples, {} variables), summary {}\n", output,
+                   sim.loggedSamples(), sim.variables().size(), summary.string());
         fmt::print("time        {:.4f} s simulation ({:.2f} ns per component-step), {:.3f} s in all\n",
                    simSeconds, nsPerComponentStep, wall);
     }
+    if (status == "interrupted") return stopExitCode();
+    if (status == "failed") throw Error(error);
+    return 0;
 }
 
 int validateCommand(const std::string& hvc, bool verbose) {
@@ -368,10 +395,10 @@ void addSystemCommands(CLI::App& app, int& exitCode) {
     runCmd->add_option("--timestep", run->timestep, "Time step [s]");
     runCmd->add_option("--samples", run->samples, "Number of log samples");
     runCmd->add_option("--set", run->sets, "NAME=VALUE: a system parameter, or Component#parameter")->take_all();
-    runCmd->add_option("--summary", run->summary, "Write a JSON summary here");
+    runCmd->add_option("--summary", run->summary, "The JSON summary (default: the results' name with .json)");
     runCmd->add_flag("-q,--quiet", run->quiet, "No summary on stdout");
     runCmd->add_flag("-v,--verbose", run->verbose, "Also print info messages");
-    runCmd->callback([run] { runCommand(*run); });
+    runCmd->callback([run, &exitCode] { exitCode = runCommand(*run); });
 
     auto hvc = std::make_shared<std::string>();
     auto verbose = std::make_shared<bool>(false);

@@ -2,10 +2,29 @@
 
 #include <fmt/format.h>
 
+#include <csignal>
 #include <cstdio>
 #include <unistd.h>
 
 namespace koppla::app {
+
+namespace {
+std::atomic<int> gStopSignal{0};
+extern "C" void onStopSignal(int signal) { gStopSignal.store(signal); }
+} // namespace
+
+void catchStopSignals() {
+    struct sigaction sa {};
+    sa.sa_handler = onStopSignal;
+    sa.sa_flags = SA_RESETHAND; // a second one: the default action
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+}
+
+std::atomic<int>& stopSignal() { return gStopSignal; }
+bool stopRequested() { return gStopSignal.load(std::memory_order_relaxed) != 0; }
+int stopExitCode() { return 128 + (gStopSignal.load() != 0 ? gStopSignal.load() : SIGTERM); }
 
 bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
 

@@ -139,9 +139,9 @@ void writeSummary(const std::filesystem::path& path, const ServeSummary& s,
         ports.push_back(p);
     }
     j["ports"] = ports;
-    nlohmann::json units;
-    for (const auto& [name, unit] : historyColumns(config)) units[name] = unit;
-    j["units"] = {{"coupling.csv", units}};
+    auto units = s.units; // the FE histories'
+    units["coupling.csv"] = historyColumns(config);
+    j["units"] = fe::unitsJson(units);
     if (structure) {
         const fe::Energies e = structure->solver().energies();
         j["energies"] = {{"kinetic", e.kinetic},     {"internal", e.internal},
@@ -228,6 +228,7 @@ ServeSummary serve(const fe::Model& deckModel, const CosimConfig& config, const 
         }
         if (history) history->flush();
         s.files = files.files;
+        s.units = files.units;
         s.files.push_back("summary.json");
         writeSummary(o.outputDir / "summary.json", s, config, structure.get(), o);
     };

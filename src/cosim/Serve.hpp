@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,7 @@ struct ServeSummary {
     double clientExchangeSeconds = 0.0, latencyMedian = 0.0, latencyP99 = 0.0;
     std::vector<fe::PeakStress> peakStresses; // each deformable part's most loaded element
     std::vector<std::string> files;
+    std::map<std::string, std::vector<std::pair<std::string, std::string>>> units; // of the FE CSVs
 };
 
 ServeSummary serve(const fe::Model& model, const CosimConfig& config, const ServeOptions& options);

@@ -167,16 +167,9 @@ std::string csvField(const std::string& s) {
 
 } // namespace
 
-void writeSimulationCsv(const std::filesystem::path& path, const SimulationResult& result,
-                        std::string_view comment) {
+void writeSimulationCsv(const std::filesystem::path& path, const SimulationResult& result) {
     auto out = openOutputFile(path);
     std::string line;
-    if (!comment.empty()) out.print("# {}\n", comment);
-    line = "# units: ";
-    for (std::size_t j = 0; j < result.units.size(); ++j)
-        line += fmt::format("{}{}", j ? "," : "", result.units[j].empty() ? "-" : csvField(result.units[j]));
-    out.print("{}\n", line);
-    line.clear();
     for (std::size_t j = 0; j < result.table.names.size(); ++j)
         line += fmt::format("{}{}", j ? "," : "", csvField(result.table.names[j]));
     out.print("{}\n", line);

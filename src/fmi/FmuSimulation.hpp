@@ -63,9 +63,8 @@ SimulationResult simulateFmu(const Fmu& fmu, const Experiment& experiment,
                              const std::vector<Assignment>& sets, bool loggingOn = false,
                              const ProgressCallback& progress = {});
 
-// Writes a result as koppla's CSV: a comment line with the units ("# units: s,m,..."; readCsv
-// skips it), the header line of names, then full-precision rows.
-void writeSimulationCsv(const std::filesystem::path& path, const SimulationResult& result,
-                        std::string_view comment = {});
+// Writes a result as koppla's plain CSV: the header line of names, then full-precision rows. The
+// units go into the run's summary (`koppla fmu run` writes them beside the CSV).
+void writeSimulationCsv(const std::filesystem::path& path, const SimulationResult& result);
 
 } // namespace koppla::fmi

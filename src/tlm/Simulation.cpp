@@ -506,6 +506,18 @@ void Simulation::logSample() {
     ++_logCount;
 }
 
+void Simulation::checkFinite() const {
+    if (_logCount == 0) return;
+    const double* row = _logData.data() + (_logCount - 1) * _nodeData.size();
+    for (const auto& v : _variables) {
+        if (std::isfinite(row[v.offset])) continue;
+        throw NonFiniteState(fmt::format(
+            "the simulation became unstable: {} is {} at t = {} s (the first logged sample with a "
+            "non-finite value: an unstable model, or a time step too long for it)",
+            v.name, row[v.offset], _logTime[_logCount - 1]));
+    }
+}
+
 void Simulation::run(const ProgressCallback& progress) {
     KOPPLA_ASSERT(_initialized);
     constexpr std::size_t kNever = std::numeric_limits<std::size_t>::max();
@@ -514,6 +526,7 @@ void Simulation::run(const ProgressCallback& progress) {
     std::size_t nextLog = _logCount < _logSteps.size() ? _logSteps[_logCount] : kNever;
     std::size_t nextProgress = _stepsTaken + chunk;
     double time = _time;
+    _interrupted = false;
     for (std::size_t i = _stepsTaken + 1; i <= _stepCount; ++i) {
         time += dt; // accumulated like Hopsan's mTime
         _model.stepInner(time);
@@ -522,12 +535,19 @@ void Simulation::run(const ProgressCallback& progress) {
             _time = time;
             if (i == nextLog) {
                 logSample();
+                checkFinite();
                 nextLog = _logCount < _logSteps.size() ? _logSteps[_logCount] : kNever;
             }
             if (i == nextProgress) {
                 progress(double(i) / double(_stepCount));
                 nextProgress += chunk;
             }
+        }
+        if (_stopFlag && _stopFlag->load(std::memory_order_relaxed) != 0) {
+            _stepsTaken = i;
+            _time = time;
+            _interrupted = true;
+            return;
         }
     }
     _stepsTaken = std::max(_stepsTaken, _stepCount);

@@ -2,9 +2,11 @@
 // A compiled, runnable model: node data in one contiguous array, components bound to it, the
 // S/C/Q step order and the log (docs/theory/tlm.md §2).
 
+#include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "tlm/System.hpp"
 
+#include <atomic>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -27,6 +29,13 @@ struct LoggedVariable {
     bool hidden;        // Hopsan hides it by default (temperature, heat flow)
 };
 
+// A run that left the finite numbers (an unstable model or time step): run() throws it at the
+// first logged sample with a NaN or an infinity, after logging that sample.
+class NonFiniteState : public Error {
+public:
+    using Error::Error;
+};
+
 class Simulation {
 public:
     // Compiles `model` (which must outlive the simulation): checks connections, sorts, binds.
@@ -38,8 +47,14 @@ public:
 
     // Loads start values, initialises every component and logs the first sample.
     void initialize();
-    // Runs all steps to the stop time. `progress` is called about 200 times.
+    // Runs all steps to the stop time. `progress` is called about 200 times. With a stop flag set
+    // (setStopFlag), a non-zero flag ends the run after the current step (interrupted()). Throws
+    // NonFiniteState at the first logged sample that holds a NaN or an infinity, naming the
+    // variable and the time; the samples up to it stay logged.
     void run(const ProgressCallback& progress = {});
+    // Read after every step of run(): a signal handler's flag (nullptr: none).
+    void setStopFlag(const std::atomic<int>* flag) { _stopFlag = flag; }
+    bool interrupted() const { return _interrupted; }
     void finalize();
     // Takes `steps` more steps from wherever the run stands, past the stop time if need be (an
     // FMU's fmi2DoStep: the importer, not the model file, decides how far to go). Time
@@ -77,6 +92,7 @@ private:
     struct Impl;
     void compile();
     void logSample();
+    void checkFinite() const; // the last logged sample
 
     System& _model;
     SimulationSettings _settings;
@@ -93,6 +109,8 @@ private:
     std::size_t _componentCount = 0;
     double _time = 0.0;
     bool _initialized = false;
+    bool _interrupted = false;
+    const std::atomic<int>* _stopFlag = nullptr;
     std::unique_ptr<Impl> _impl;
 };
 

@@ -231,6 +231,31 @@ endforeach()
 add_test(NAME cli.fe.run.reproducible.same COMMAND ${fe_outputs} same fe_reproducible_a
   fe_reproducible_b WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli.fe.run.reproducible.same PROPERTIES FIXTURES_REQUIRED fe_reproducible)
+# A signal stops a long run after the step it is in: exit 130/143, every output complete, the
+# summary "interrupted" at the time reached (stop_signal.py; long_bar.k runs 10 s of a wave bar,
+# divider.hmf 1000 s at 5 us, both minutes long).
+set(stop_signal ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/stop_signal.py $<TARGET_FILE:koppla>)
+add_test(NAME cli.fe.run.sigterm COMMAND ${stop_signal} TERM fe ${KOPPLA_FE_DATA}/long_bar.k fe_sigterm
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME cli.fe.run.sigint COMMAND ${stop_signal} INT fe ${KOPPLA_FE_DATA}/long_bar.k fe_sigint
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME cli.system.run.sigterm COMMAND ${stop_signal} TERM system ${KOPPLA_HMF_DATA}/divider.hmf
+  system_sigterm.csv --stop 1000 --samples 100001
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME cli.system.run.sigint COMMAND ${stop_signal} INT system ${KOPPLA_HMF_DATA}/divider.hmf
+  system_sigint.csv --stop 1000 --samples 100001
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# A state that leaves the finite numbers stops the run at that logged sample: what was logged is
+# written (10 samples, 0 to 9 ms, the last with the inf), the summary says "failed" and why.
+koppla_cli_test(system.run.overflow 2 CMD system run ${KOPPLA_HMF_DATA}/bad/overflow.hmf -o overflow.csv
+  ERR_REGEX "overflow.hmf: the simulation became unstable: Square#out#Value is inf at t = 0.009")
+set_tests_properties(cli.system.run.overflow PROPERTIES FIXTURES_SETUP system_overflow)
+add_test(NAME cli.system.run.overflow.kept COMMAND ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/stop_signal.py - - ended overflow.csv failed 10
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.system.run.overflow.kept PROPERTIES FIXTURES_REQUIRED system_overflow)
+
 # impact.k: two equal bars through *CONTACT_AUTOMATIC_SURFACE_TO_SURFACE against 1D theory
 # (stress rho c0 v / 2, compression 2 (L - x) / c0, the striker at rest, energy).
 koppla_cli_test(fe.run.impact 0 CMD fe run ${KOPPLA_FE_DATA}/impact.k -o fe_impact

@@ -38,8 +38,8 @@ def counts(d, nodout, elout, glstat, vtu):
     for name, expected in (("nodout.csv", nodout), ("elout.csv", elout), ("glstat.csv", glstat)):
         with open(os.path.join(d, name)) as f:
             first = f.readline()
-        if not first.startswith("# units: "):
-            fail(f"{name}: first line is not the units comment: {first!r}")
+        if not first.startswith("time,"):
+            fail(f"{name}: line 1 is not the header (a plain CSV): {first!r}")
         _, rows = read_csv(os.path.join(d, name))
         if len(rows) != int(expected):
             fail(f"{name}: {len(rows)} rows, expected {expected}")
@@ -53,6 +53,10 @@ def counts(d, nodout, elout, glstat, vtu):
             fail(f"summary.json: no key {key}")
     if summary["status"] != "completed":
         fail(f"summary.json: status {summary['status']}")
+    units = summary.get("units", {})
+    if units.get("glstat.csv", {}).get("kinetic") != "J" or units.get("nodout.csv", {}).get("vx") != "m/s" \
+            or units.get("elout.csv", {}).get("sxx") != "Pa":
+        fail(f"summary.json: units {units}")
 
 
 def parse_vtu(path):
@@ -286,8 +290,8 @@ def mesh_json(mesh_path, check_path):
 
 def kept(d):
     summary = json.load(open(os.path.join(d, "summary.json")))
-    if summary["status"] != "instability":
-        fail(f"summary.json: status {summary['status']}, expected instability")
+    if summary["status"] != "failed" or summary.get("failure") != "instability":
+        fail(f"summary.json: status {summary['status']} ({summary.get('failure')}), expected failed (instability)")
     _, rows = read_csv(os.path.join(d, "glstat.csv"))
     if not rows or rows[0][0] != 0.0:
         fail("glstat.csv: no row at t = 0")

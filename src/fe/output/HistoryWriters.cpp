@@ -24,7 +24,34 @@ std::vector<int> indicesOf(std::span<const int> all, std::span<const int> ids, c
     return out;
 }
 
+// The header line of `columns`.
+std::string header(const CsvColumns& columns) {
+    std::string line;
+    for (const auto& [name, unit] : columns) line += (line.empty() ? "" : ",") + name;
+    return line + "\n";
+}
+
 } // namespace
+
+const CsvColumns& NodoutWriter::columns() {
+    static const CsvColumns c = {{"time", "s"}, {"node", "1"},  {"ux", "m"},   {"uy", "m"},
+                                 {"uz", "m"},   {"vx", "m/s"}, {"vy", "m/s"}, {"vz", "m/s"}};
+    return c;
+}
+
+const CsvColumns& EloutWriter::columns() {
+    static const CsvColumns c = {{"time", "s"},  {"element", "1"}, {"sxx", "Pa"},
+                                 {"syy", "Pa"},  {"szz", "Pa"},    {"sxy", "Pa"},
+                                 {"syz", "Pa"},  {"szx", "Pa"},    {"von_mises", "Pa"}};
+    return c;
+}
+
+const CsvColumns& GlstatWriter::columns() {
+    static const CsvColumns c = {{"time", "s"},    {"dt", "s"},      {"kinetic", "J"},
+                                 {"internal", "J"}, {"hourglass", "J"}, {"contact", "J"},
+                                 {"damping", "J"},  {"external_work", "J"}, {"total", "J"}};
+    return c;
+}
 
 std::vector<int> nodeIndices(const MeshView& mesh, std::span<const int> ids, const char* card) {
     return indicesOf(mesh.nodeIds, ids, card, "node");
@@ -38,8 +65,7 @@ NodoutWriter::NodoutWriter(const std::filesystem::path& path, const MeshView& me
                            std::span<const int> nodeIds)
     : _out(openOutputFile(path)), _nodes(nodeIndices(mesh, nodeIds, "*DATABASE_HISTORY_NODE")),
       _ids(nodeIds.begin(), nodeIds.end()) {
-    _out.print("# units: s,-,m,m,m,m/s,m/s,m/s\n");
-    _out.print("time,node,ux,uy,uz,vx,vy,vz\n");
+    _out.print("{}", header(columns()));
     _out.flush();
 }
 
@@ -61,8 +87,7 @@ EloutWriter::EloutWriter(const std::filesystem::path& path, const MeshView& mesh
     : _out(openOutputFile(path)),
       _elements(elementIndices(mesh, solidIds, "*DATABASE_HISTORY_SOLID")),
       _ids(solidIds.begin(), solidIds.end()) {
-    _out.print("# units: s,-,Pa,Pa,Pa,Pa,Pa,Pa,Pa\n");
-    _out.print("time,element,sxx,syy,szz,sxy,syz,szx,von_mises\n");
+    _out.print("{}", header(columns()));
     _out.flush();
 }
 
@@ -77,8 +102,7 @@ void EloutWriter::write(const OutputState& s) {
 }
 
 GlstatWriter::GlstatWriter(const std::filesystem::path& path) : _out(openOutputFile(path)) {
-    _out.print("# units: s,s,J,J,J,J,J,J,J\n");
-    _out.print("time,dt,kinetic,internal,hourglass,contact,damping,external_work,total\n");
+    _out.print("{}", header(columns()));
     _out.flush();
 }
 

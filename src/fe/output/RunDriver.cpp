@@ -56,29 +56,46 @@ void runLoop(const Model& model, const RunOptions& o, RunSummary& s,
     };
     const auto loop0 = Clock::now();
     double reported = 0.0;
-    while (!done()) {
-        const double t0 = sv.time();
-        sv.step();
-        const double dt = sv.time() - t0;
-        s.dtMin = std::min(s.dtMin, dt);
-        s.cycles = sv.cycle();
-        s.time = sv.time();
-        out.write(sv, dt, false);
-        if (o.progress) {
-            const double f = fraction();
-            if (f - reported >= 0.002) {
-                o.progress(f);
-                reported = f;
+    auto finalState = [&] {
+        out.write(sv, sv.timeStep(), true);
+        s.peakStresses = out.peakStresses();
+        s.solverSeconds = std::max(0.0, secondsSince(loop0) - out.seconds());
+        if (s.cycles == 0) s.dtMin = 0.0;
+        s.energies = sv.energies();
+        if (s.solverSeconds > 0.0)
+            s.elementCyclesPerSecond = double(s.elements) * double(s.cycles) / s.solverSeconds;
+    };
+    try {
+        while (!done()) {
+            const double t0 = sv.time();
+            sv.step();
+            const double dt = sv.time() - t0;
+            s.dtMin = std::min(s.dtMin, dt);
+            s.cycles = sv.cycle();
+            s.time = sv.time();
+            out.write(sv, dt, false);
+            if (o.progress) {
+                const double f = fraction();
+                if (f - reported >= 0.002) {
+                    o.progress(f);
+                    reported = f;
+                }
+            }
+            if (o.stopRequested && o.stopRequested()) {
+                s.status = "interrupted";
+                s.error = fmt::format("interrupted at t = {:.6g} s, cycle {}", sv.time(), sv.cycle());
+                break;
             }
         }
+    } catch (const Error&) {
+        // The state it stopped at, as the final fields: where an instability began.
+        try {
+            finalState();
+        } catch (const Error&) {
+        }
+        throw;
     }
-    out.write(sv, sv.timeStep(), true);
-    s.peakStresses = out.peakStresses();
-    s.solverSeconds = std::max(0.0, secondsSince(loop0) - out.seconds());
-    if (s.cycles == 0) s.dtMin = 0.0;
-    s.energies = sv.energies();
-    if (s.solverSeconds > 0.0)
-        s.elementCyclesPerSecond = double(s.elements) * double(s.cycles) / s.solverSeconds;
+    finalState();
 }
 
 } // namespace
@@ -124,12 +141,14 @@ RunSummary runModel(const Model& model, const RunOptions& o) {
     try {
         runLoop(*run, o, s, solver);
     } catch (const Instability& e) {
-        s.status = "instability";
+        s.status = "failed";
+        s.failure = "instability";
         s.error = e.what();
         finish();
         throw;
     } catch (const Error& e) {
-        s.status = "error";
+        s.status = "failed";
+        s.failure = "error";
         s.error = e.what();
         finish();
         throw;

@@ -8,6 +8,7 @@
 #include "fe/output/RunSummary.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ struct RunOptions {
     bool balance = true; // SolverOptions::balance
     Logger logger;
     ProgressCallback progress; // fraction of ENDTIM (or ENDCYC) reached
+    // Asked after every cycle: true ends the run there as "interrupted" (a signal), its output
+    // complete: the final fields, glstat and summary.json at the time reached.
+    std::function<bool()> stopRequested;
     // Passed through to summary.json.
     std::vector<std::string> inputFiles, unknownKeywords, warnings;
 };
@@ -31,7 +35,9 @@ struct RunOptions {
 //   summary.json always, also after a failure (status, error)
 // Outputs are written at t = 0 and at the first state at or past each multiple of DT; glstat and
 // the VTU series also at the final state. A koppla::Error (fe::Instability included) leaves every
-// file written so far complete, writes summary.json and is rethrown.
+// file written so far complete, writes the state it stopped at as the final fields (glstat and
+// VTU; an instability's non-finite values show where it began), writes summary.json with status
+// "failed" and is rethrown.
 RunSummary runModel(const Model& model, const RunOptions& options);
 
 } // namespace koppla::fe

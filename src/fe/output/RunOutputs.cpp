@@ -25,10 +25,15 @@ RunOutputs::RunOutputs(const Model& model, const Solver& solver, const std::file
     const Database& db = model.database;
     const MeshView& mesh = solver.mesh();
     _glstatWriter.emplace(file("glstat.csv"));
-    if (_nodout.enabled() && !db.historyNodes.empty())
+    _summary.units["glstat.csv"] = GlstatWriter::columns();
+    if (_nodout.enabled() && !db.historyNodes.empty()) {
         _nodoutWriter.emplace(file("nodout.csv"), mesh, db.historyNodes);
-    if (_elout.enabled() && !db.historySolids.empty())
+        _summary.units["nodout.csv"] = NodoutWriter::columns();
+    }
+    if (_elout.enabled() && !db.historySolids.empty()) {
         _eloutWriter.emplace(file("elout.csv"), mesh, db.historySolids);
+        _summary.units["elout.csv"] = EloutWriter::columns();
+    }
     if (db.d3plotCurve > 0) {
         for (const Curve& c : model.curves)
             if (c.id == db.d3plotCurve) _d3plotCurve = &c;

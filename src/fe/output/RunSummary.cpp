@@ -10,6 +10,7 @@ void writeSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
     nlohmann::json j;
     j["status"] = s.status;
     if (!s.error.empty()) j["error"] = s.error;
+    if (!s.failure.empty()) j["failure"] = s.failure;
     j["elements"] = s.elements;
     j["nodes"] = s.nodes;
     j["cycles"] = s.cycles;
@@ -30,11 +31,23 @@ void writeSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
         {"damping", s.energies.damping},     {"external_work", s.energies.externalWork},
         {"total", s.energies.total()}};
     j["files"] = s.files;
+    j["units"] = unitsJson(s.units);
     j["input_files"] = s.inputFiles;
     j["unknown_keywords"] = s.unknownKeywords;
     j["warnings"] = s.warnings;
     if (!s.peakStresses.empty()) j["von_mises_max"] = peakStressJson(s.peakStresses);
     writeTextFile(path, j.dump(2) + "\n");
+}
+
+nlohmann::json unitsJson(
+    const std::map<std::string, std::vector<std::pair<std::string, std::string>>>& units) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& [file, columns] : units) {
+        nlohmann::json c = nlohmann::json::object();
+        for (const auto& [name, unit] : columns) c[name] = unit;
+        j[file] = c;
+    }
+    return j;
 }
 
 nlohmann::json peakStressJson(const std::vector<PeakStress>& peaks) {

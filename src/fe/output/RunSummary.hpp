@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,9 +24,10 @@ struct PeakStress {
 };
 
 struct RunSummary {
-    // "completed", "instability" (fe::Instability) or "error" (any other koppla::Error)
+    // "completed", "interrupted" (RunOptions::stopRequested) or "failed"
     std::string status = "completed";
-    std::string error; // the message when status is not "completed"
+    std::string error;   // the message when status is not "completed"
+    std::string failure; // when "failed": "instability" (fe::Instability) or "error" (any other)
     std::size_t elements = 0, nodes = 0;
     std::int64_t cycles = 0;
     int threads = 1;
@@ -42,6 +44,8 @@ struct RunSummary {
     double elementCyclesPerSecond = 0.0;
     Energies energies;                        // at the end
     std::vector<std::string> files;           // written, relative to the output folder
+    // The SI unit of each column of each CSV written, by file name ("units" in summary.json).
+    std::map<std::string, std::vector<std::pair<std::string, std::string>>> units;
     std::vector<std::string> inputFiles;      // the deck and its includes
     std::vector<std::string> unknownKeywords; // skipped by the reader
     std::vector<std::string> warnings;
@@ -50,6 +54,10 @@ struct RunSummary {
 
 // [{"part", "element", "von_mises_Pa", "time_s"}, ...]
 nlohmann::json peakStressJson(const std::vector<PeakStress>& peaks);
+
+// {"file.csv": {"column": "unit", ...}, ...}
+nlohmann::json unitsJson(
+    const std::map<std::string, std::vector<std::pair<std::string, std::string>>>& units);
 
 // Writes the summary as JSON (keys in docs/theory/fe-output.md §1.3).
 void writeSummaryJson(const std::filesystem::path& path, const RunSummary& summary);

@@ -84,12 +84,11 @@ TEST(FmuSimulation, RecordsEveryOutputAtEveryPoint) {
         EXPECT_NEAR(r.table.columns[2][k], -2.0 * t, 1e-12);
     }
     TemporaryDirectory dir("koppla-simtest-");
-    writeSimulationCsv(dir.path() / "r.csv", r, "a comment");
+    writeSimulationCsv(dir.path() / "r.csv", r);
     const Table back = readCsv(dir.path() / "r.csv");
     EXPECT_EQ(back.names, r.table.names);
     EXPECT_EQ(back.columns, r.table.columns); // full precision
-    EXPECT_EQ(readTextFile(dir.path() / "r.csv").substr(0, 38),
-              "# a comment\n# units: s,m,m/s\ntime,h,v\n");
+    EXPECT_EQ(readTextFile(dir.path() / "r.csv").substr(0, 9), "time,h,v\n"); // a plain CSV
 }
 
 TEST(FmuSimulation, AnFmuMayEndTheRunItself) {

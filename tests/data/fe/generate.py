@@ -52,7 +52,8 @@ def write(path, lines):
 
 
 def wave_bar(path, n=100, a=1e-3, v=10.0, tssfac=0.9, end=6e-5, title="wave in a bar at a wall",
-             comment=None, elform=1):
+             comment=None, elform=1, db=(5e-7, 5e-7, 5e-6, 2e-5)):
+    """db: the NODOUT, ELOUT, GLSTAT and D3PLOT intervals."""
     L = n * a
     c0 = math.sqrt(E / RHO)
     xs, nodes = bar_nodes([a] * n, a)
@@ -62,8 +63,8 @@ def wave_bar(path, n=100, a=1e-3, v=10.0, tssfac=0.9, end=6e-5, title="wave in a
     lines += comment or []
     lines += ["*CONTROL_TERMINATION", "$#  endtim", card(end),
               "*CONTROL_TIMESTEP", "$#  dtinit    tssfac", card(0.0, tssfac),
-              "*DATABASE_NODOUT", card(5e-7), "*DATABASE_ELOUT", card(5e-7),
-              "*DATABASE_GLSTAT", card(5e-6), "*DATABASE_BINARY_D3PLOT", card(2e-5),
+              "*DATABASE_NODOUT", card(db[0]), "*DATABASE_ELOUT", card(db[1]),
+              "*DATABASE_GLSTAT", card(db[2]), "*DATABASE_BINARY_D3PLOT", card(db[3]),
               "*DATABASE_HISTORY_NODE"] + i10([1, 4 * (n // 2) + 1, 4 * n + 1]) + [
               "*DATABASE_HISTORY_SOLID"] + i10([1, n // 2, n]) + [
               "*PART", "steel bar, nu = 0", card(1, 1, 1),
@@ -197,6 +198,12 @@ def main():
     wave_bar("bad/tssfac.k", n=20, tssfac=5.0, end=2e-5, title="TSSFAC 5", comment=[
         "$ The wave bar with TSSFAC 5: five times the stable L/c (a lumped 1D chain is stable up",
         "$ to dt = L/c); the solver refuses it before the run.",
+    ])
+    wave_bar("long_bar.k", end=10.0, db=(1e-5, 1e-5, 1e-5, 1.0), title="a long run of the wave bar",
+             comment=[
+        "$ The wave bar (wave_bar.k) run for 10 s, some 5.7e7 cycles, with histories every 10 us",
+        "$ and fields at the start and the end: a run long enough to be stopped by a signal",
+        "$ (tests/integration/stop_signal.py).",
     ])
     crush("instability.k")
     impact("impact.k")

@@ -96,6 +96,10 @@ TEST(RunDriver, RigidTranslationWritesEveryFile) {
     EXPECT_EQ(j["status"], "completed");
     EXPECT_EQ(j["cycles"], s.cycles);
     EXPECT_EQ(j["unknown_keywords"][0], "*DATABASE_BNDOUT");
+    EXPECT_EQ(j["units"]["nodout.csv"]["ux"], "m"); // a plain CSV: the units are here
+    EXPECT_EQ(j["units"]["glstat.csv"]["total"], "J");
+    EXPECT_EQ(j["units"]["elout.csv"]["von_mises"], "Pa");
+    EXPECT_EQ(readTextFile(dir / "glstat.csv").substr(0, 8), "time,dt,");
     const auto files = j["files"].get<std::vector<std::string>>();
     for (const char* f : {"glstat.csv", "nodout.csv", "elout.csv", "results.pvd",
                           "results_0002.vtu", "summary.json"})
@@ -113,12 +117,37 @@ TEST(RunDriver, InstabilityKeepsTheFilesWrittenSoFar) {
     o.outputDir = dir;
     EXPECT_THROW(runModel(model, o), Instability);
     const Table glstat = readCsv(dir / "glstat.csv");
-    EXPECT_GE(glstat.rowCount(), 1u);
+    EXPECT_GE(glstat.rowCount(), 2u); // t = 0, and the state it stopped at
     EXPECT_EQ(readCsv(dir / "nodout.csv").column("time", "nodout")[0], 0.0);
     EXPECT_TRUE(std::filesystem::exists(dir / "results.pvd"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "results_0001.vtu")); // the final fields
     const auto j = nlohmann::json::parse(readTextFile(dir / "summary.json"));
-    EXPECT_EQ(j["status"], "instability");
+    EXPECT_EQ(j["status"], "failed");
+    EXPECT_EQ(j["failure"], "instability");
     EXPECT_NE(j["error"].get<std::string>().find("cycle"), std::string::npos);
+    EXPECT_EQ(glstat.column("time", "glstat").back(), j["time"].get<double>());
+}
+
+TEST(RunDriver, AStopRequestEndsTheRunWithItsOutputComplete) {
+    // Asked to stop after its 7th cycle: the run ends there, "interrupted", with glstat and the
+    // fields written at that state and the summary saying so.
+    const auto dir = tempDir("stopped");
+    const Model model = flyingBlock({1.0, 0.0, 0.0}, 1e-4);
+    RunOptions o;
+    o.outputDir = dir;
+    int asked = 0;
+    o.stopRequested = [&] { return ++asked == 7; };
+    const RunSummary s = runModel(model, o);
+    EXPECT_EQ(s.status, "interrupted");
+    EXPECT_EQ(s.cycles, 7);
+    EXPECT_LT(s.time, 1e-4);
+    const Table glstat = readCsv(dir / "glstat.csv");
+    EXPECT_EQ(glstat.column("time", "glstat").back(), s.time);
+    EXPECT_TRUE(std::filesystem::exists(dir / "results_0001.vtu"));
+    const auto j = nlohmann::json::parse(readTextFile(dir / "summary.json"));
+    EXPECT_EQ(j["status"], "interrupted");
+    EXPECT_EQ(j["time"].get<double>(), s.time);
+    EXPECT_EQ(j["cycles"], 7);
 }
 
 TEST(RunDriver, NoEndIsAnError) {
