@@ -9,6 +9,17 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(KOPPLA_BUILD_TESTS "Build the unit and integration tests" ON)
 option(KOPPLA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The libFuzzer programs of tests/fuzz (the fuzz preset: clang, ASan + UBSan, coverage for
+# libFuzzer in every library). Off: the normal build replays their corpora in CTest instead.
+option(KOPPLA_FUZZ "Build the libFuzzer targets (clang only; docs/fuzzing.md)" OFF)
+if(KOPPLA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "KOPPLA_FUZZ needs clang (libFuzzer): use the fuzz preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -85,6 +96,8 @@ endforeach()
 add_subdirectory(apps/koppla)
 if(KOPPLA_BUILD_TESTS)
   add_subdirectory(tests)
+elseif(KOPPLA_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(KOPPLA_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

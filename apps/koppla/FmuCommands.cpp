@@ -196,9 +196,20 @@ void infoCommand(const std::string& path, bool json) {
                    toString(v.type), md.unitOf(v).empty() ? "-" : md.unitOf(v), v.start.value_or("-"));
 }
 
-int checkCommand(const std::string& path, bool verbose, const std::vector<std::string>& sets) {
+struct CheckOptions {
+    std::string path;
+    bool verbose = false, inProcess = false;
+    double timeout = 600.0;
+    std::vector<std::string> sets;
+};
+
+int checkCommand(const CheckOptions& o) {
+    const std::string& path = o.path;
+    const auto& sets = o.sets;
     fmi::FmuCheckOptions options;
-    options.logger = stderrLogger(verbose);
+    options.logger = stderrLogger(o.verbose);
+    options.isolate = !o.inProcess;
+    options.timeout = o.timeout;
     for (const auto& s : sets) {
         const auto eq = s.find('=');
         KOPPLA_CHECK(eq != std::string::npos && eq > 0, "--set '{}': expected NAME=VALUE", s);
@@ -245,17 +256,17 @@ void addFmuCommands(CLI::App& app, int& exitCode) {
     infoCmd->add_flag("--json", *json, "As JSON on stdout");
     infoCmd->callback([infoPath, json] { infoCommand(*infoPath, *json); });
 
-    auto checkPath = std::make_shared<std::string>();
-    auto verbose = std::make_shared<bool>(false);
+    auto check = std::make_shared<CheckOptions>();
     auto* checkCmd = fmu->add_subcommand(
         "check", "The modelDescription.xml rules, then instantiate, initialise, step, terminate");
-    checkCmd->add_option("fmu", *checkPath, "The FMU (.fmu)")->required();
-    checkCmd->add_flag("-v,--verbose", *verbose, "Also the FMU's info messages");
-    auto checkSets = std::make_shared<std::vector<std::string>>();
-    checkCmd->add_option("--set", *checkSets, "NAME=VALUE: a parameter or input, set before initialisation");
-    checkCmd->callback([checkPath, verbose, checkSets, &exitCode] {
-        exitCode = checkCommand(*checkPath, *verbose, *checkSets);
-    });
+    checkCmd->add_option("fmu", check->path, "The FMU (.fmu)")->required();
+    checkCmd->add_flag("-v,--verbose", check->verbose, "Also the FMU's info messages");
+    checkCmd->add_option("--set", check->sets, "NAME=VALUE: a parameter or input, set before initialisation");
+    checkCmd->add_option("--timeout", check->timeout,
+                         "Seconds for the FMU's code to run its stages (default 600; 0: no limit)");
+    checkCmd->add_flag("--in-process", check->inProcess,
+                       "Run the FMU's code in this process, not a child (a crash ends the check)");
+    checkCmd->callback([check, &exitCode] { exitCode = checkCommand(*check); });
 }
 
 } // namespace koppla::app

@@ -98,6 +98,7 @@ void detail::LoadedFmu::loadBinary() {
                              : fmt::format("binaries for: {}", fmt::join(platforms, ", "))));
     }
     try {
+        detail::recordCall("dlopen (the library's initialisers)");
         library = std::make_unique<SharedLibrary>(so);
     } catch (const Error& e) {
         fail(fmt::format("{}: {}", entry, e.what()));
@@ -113,10 +114,12 @@ void detail::LoadedFmu::loadBinary() {
         fail(fmt::format("{} does not export {} (a co-simulation FMU must export all 34 fmi2 "
                          "co-simulation functions)",
                          entry, fmt::join(missing, ", ")));
+    detail::recordCall("fmi2GetVersion");
     const char* version = functions.getVersion();
     if (!version || std::strcmp(version, "2.0") != 0)
         fail(fmt::format("{}: fmi2GetVersion() returns \"{}\", expected \"2.0\"", entry,
                          version ? version : "(null)"));
+    detail::recordCall("fmi2GetTypesPlatform");
     const char* platform = functions.getTypesPlatform();
     if (!platform || std::strcmp(platform, "default") != 0)
         fail(fmt::format("{}: fmi2GetTypesPlatform() returns \"{}\", expected \"default\"", entry,

@@ -116,7 +116,15 @@ enum class InstanceState {
 namespace detail {
 struct LoadedFmu;
 struct InstanceEnvironment;
+// Names the call into an FMU's code about to be made (see setCallRecord).
+void recordCall(const char* function) noexcept;
 } // namespace detail
+
+// Where each call into an FMU's code made through this library names itself just before it is
+// made ("fmi2DoStep", "dlopen", ...), as a NUL-terminated string cut to `size`; nullptr (the
+// default) records nothing. `koppla fmu check` points it at memory shared with its parent process,
+// which reads it when the FMU's code kills the child.
+void setCallRecord(char* buffer, std::size_t size) noexcept;
 
 class FmuInstance;
 

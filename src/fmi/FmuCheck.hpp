@@ -1,7 +1,7 @@
 #pragma once
 // koppla fmu check: the static rules of modelDescription.xml, then a short run of the binary
 // (instantiate, setup, initialise, a few steps, terminate, free), as fmuCheck and fmusim do
-// (FMI.md §1.5). Every problem is a finding in the report, never an exception, except a file
+// (FMI.md §1.5), in a child process unless told otherwise. Every problem is a finding in the report, never an exception, except a file
 // that does not exist.
 
 #include "fmi/ModelDescriptionRules.hpp"
@@ -39,6 +39,11 @@ struct FmuCheckOptions {
     // co-simulation FMU's server); an unknown name or a value that does not parse fails the
     // "initialize" stage.
     std::vector<std::pair<std::string, std::string>> sets;
+    // The stages that run the FMU's code (binary to terminate) in a child process, so that a
+    // crash, an exit() or a call that never returns is a finding ("crashed with SIGSEGV in
+    // fmi2DoStep") rather than the end of the checker. Off: in this process (a debugger's view).
+    bool isolate = true;
+    double timeout = 600.0; // s, for those stages together (isolate only); 0: no limit
 };
 
 // A file that does not exist is a koppla::Error (nothing to check); all else is in the report.

@@ -11,6 +11,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <utility>
 
 namespace koppla::fmi {
@@ -72,8 +73,21 @@ static void fmuLogger(fmi2ComponentEnvironment environment, fmi2String instanceN
 static void* fmuAllocate(size_t nobj, size_t size) { return std::calloc(nobj, size); }
 static void fmuFree(void* obj) { std::free(obj); }
 }
+char* gCallRecord = nullptr;
+std::size_t gCallRecordSize = 0;
+
 } // namespace
 
+void setCallRecord(char* buffer, std::size_t size) noexcept {
+    gCallRecord = size > 0 ? buffer : nullptr;
+    gCallRecordSize = size;
+}
+
+void detail::recordCall(const char* function) noexcept {
+    if (!gCallRecord) return;
+    std::strncpy(gCallRecord, function, gCallRecordSize - 1);
+    gCallRecord[gCallRecordSize - 1] = '\0';
+}
 
 FmuInstance::FmuInstance(std::shared_ptr<detail::LoadedFmu> loaded, std::string name,
                          InstanceOptions options)
@@ -93,6 +107,7 @@ FmuInstance::FmuInstance(std::shared_ptr<detail::LoadedFmu> loaded, std::string 
     // during the call); the callbacks themselves live as long as the program.
     const fmi2CallbackFunctions callbacks = {fmuLogger, fmuAllocate, fmuFree, nullptr, _env.get()};
     const std::string uri = fileUri(_loaded->folder.path() / "resources");
+    detail::recordCall("fmi2Instantiate");
     _component = _loaded->functions.instantiate(
         _env->instanceName.c_str(), fmi2CoSimulation, _loaded->md.guid.c_str(), uri.c_str(),
         &callbacks, options.visible ? fmi2True : fmi2False,
@@ -130,7 +145,10 @@ FmuInstance& FmuInstance::operator=(FmuInstance&& other) noexcept {
 
 void FmuInstance::release() noexcept {
     if (_component && _loaded) {
-        if (!_loaded->fatal) _loaded->functions.freeInstance(_component);
+        if (!_loaded->fatal) {
+            detail::recordCall("fmi2FreeInstance");
+            _loaded->functions.freeInstance(_component);
+        }
         --_loaded->liveInstances;
     }
     _component = nullptr;
@@ -141,6 +159,7 @@ const ModelDescription& FmuInstance::modelDescription() const { return _loaded->
 const Fmi2Functions& FmuInstance::functions() const { return _loaded->functions; }
 
 void FmuInstance::require(bool allowed, const char* function) const {
+    detail::recordCall(function);
     KOPPLA_CHECK(_component, "{}: instance was moved from or freed", _loaded ? _loaded->name : "FMU");
     KOPPLA_CHECK(!_loaded->fatal, "{}: instance '{}': {} after fmi2Fatal: no call is allowed",
                  _loaded->name, _env->instanceName, function);

@@ -1,6 +1,7 @@
 #include "fmi/SharedLibrary.hpp"
 
 #include "core/Error.hpp"
+#include "fmi/Fmu.hpp"
 
 #include <dlfcn.h>
 
@@ -20,7 +21,10 @@ SharedLibrary::SharedLibrary(const std::filesystem::path& path) : _path(path) {
 }
 
 SharedLibrary::~SharedLibrary() {
-    if (_handle) ::dlclose(_handle);
+    if (_handle) {
+        detail::recordCall("dlclose (the library's finalisers)");
+        ::dlclose(_handle);
+    }
 }
 
 void* SharedLibrary::symbol(const char* name) const { return ::dlsym(_handle, name); }

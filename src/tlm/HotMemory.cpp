@@ -53,8 +53,11 @@ void deallocate(void* p) noexcept {
     Chunk* chunk = *reinterpret_cast<Chunk**>(block);
     std::lock_guard lock(gMutex);
     if (--chunk->live == 0) {
-        if (chunk == gCurrent) chunk->used = 64; // reuse the current chunk from its start
-        else std::free(chunk);
+        // Every chunk goes back when its last block does, the current one too: a library that
+        // holds this allocator (an exported FMU's runtime) may be unloaded next, and a chunk
+        // kept for reuse would then be lost with the pointer to it (256 KiB per load).
+        if (chunk == gCurrent) gCurrent = nullptr;
+        std::free(chunk);
     }
 }
 

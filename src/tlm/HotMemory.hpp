@@ -14,8 +14,8 @@
 
 namespace koppla::tlm::hot {
 
-// Thread-safe. Memory is 16-byte aligned; a chunk is returned to the system when its last
-// allocation is freed.
+// Thread-safe. Memory is 16-byte aligned; a chunk (the current one too) is returned to the system
+// when its last allocation is freed, so nothing is held once every object is gone.
 void* allocate(std::size_t bytes);
 void deallocate(void* p) noexcept;
 

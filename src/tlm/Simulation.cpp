@@ -8,6 +8,7 @@
 #include <map>
 #include <numeric>
 #include <unordered_map>
+#include <unistd.h>
 
 namespace koppla::tlm {
 
@@ -105,6 +106,10 @@ Simulation::Simulation(System& model, const SimulationSettings& settings, Logger
                      settings.stopTime >= settings.startTime,
                  "model '{}': the stop time ({}) is before the start time ({})", model.name(),
                  settings.stopTime, settings.startTime);
+    // A step count a 64-bit counter holds with room (and a double counts exactly).
+    KOPPLA_CHECK((settings.stopTime - settings.startTime) / settings.timestep < 1e15,
+                 "model '{}': {} s to {} s at steps of {} s is more than 1e15 steps", model.name(),
+                 settings.startTime, settings.stopTime, settings.timestep);
     compile();
 }
 
@@ -437,6 +442,7 @@ void Simulation::compile() {
     std::size_t slots = _settings.numSamples;
     if ((_settings.stopTime - logStart) / dt + 1.0 < double(slots))
         slots = static_cast<std::size_t>((_settings.stopTime - logStart) / dt + 1.0);
+    checkLogSize(slots);
     _logSteps.clear();
     if (slots > 0) {
         const double logDt = slots > 1 ? (_settings.stopTime - logStart) / double(slots - 1) : 0.0;
@@ -454,6 +460,15 @@ void Simulation::compile() {
     }
     _logTime.assign(_logSteps.size(), 0.0);
     _logData.assign(_logSteps.size() * _nodeData.size(), 0.0);
+}
+
+void Simulation::checkLogSize(std::size_t samples) const {
+    const double bytes = double(samples) * double(_nodeData.size() + 1) * sizeof(double);
+    const double memory = double(::sysconf(_SC_PHYS_PAGES)) * double(::sysconf(_SC_PAGESIZE));
+    KOPPLA_CHECK(bytes <= 0.5 * memory,
+                 "model '{}': a log of {} samples of {} values needs {:.3g} GB, more than half of "
+                 "this machine's memory ({:.3g} GB): log fewer samples (numsamples, --samples)",
+                 _model.name(), samples, _nodeData.size(), bytes / 1e9, memory / 1e9);
 }
 
 void Simulation::initialize() {

@@ -93,6 +93,7 @@ private:
     void compile();
     void logSample();
     void checkFinite() const; // the last logged sample
+    void checkLogSize(std::size_t samples) const; // an Error if the log would not fit
 
     System& _model;
     SimulationSettings _settings;

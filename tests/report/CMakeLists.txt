@@ -61,8 +61,8 @@ koppla_report_page_test(window CMD ${KOPPLA_REPORT_DATA}/reference.csv ${KOPPLA_
   --window-at 0.030 --window 0.002
   ERR_REGEX "warning: cosim.csv has no column 'p_C#out#Value': plotted from reference.csv only")
 
-# Declared units: an FE history's `# units:` line (one element selected from elout.csv), and a
-# sensor's unit from the run summary beside its CSV (sensor.json).
+# Declared units from the run summary beside the CSV: an FE history's (summary.json in its folder,
+# one element selected from elout.csv) and a sensor's (sensor.json).
 koppla_report_page_test(history CMD ${KOPPLA_REPORT_DATA}/elout.csv --select element=9 --signal von_mises)
 koppla_report_page_test(declared CMD ${KOPPLA_REPORT_DATA}/sensor.csv --signal "p_A#out#Value")
 

@@ -45,6 +45,8 @@ koppla_test_fmu_binary(koppla_test_fmu_ball BouncingBall)
 koppla_test_fmu_binary(koppla_test_fmu_vdp VanDerPol)
 koppla_test_fmu_binary(koppla_test_fmu_ball_missing_symbol BouncingBall
   DEFINITIONS OMIT_fmi2GetStringStatus)
+koppla_test_fmu_binary(koppla_test_fmu_ball_crash BouncingBall DEFINITIONS CRASH_IN_DO_STEP)
+koppla_test_fmu_binary(koppla_test_fmu_ball_hang BouncingBall DEFINITIONS HANG_IN_DO_STEP)
 
 set(ball_so "$<TARGET_FILE:koppla_test_fmu_ball>")
 set(solver "resources/solver.txt=${KOPPLA_FMU_SOURCES}/solver.txt")
@@ -124,6 +126,17 @@ koppla_test_fmu(BadNoResources
   ENTRIES modelDescription.xml=${KOPPLA_FMU_SOURCES}/BouncingBall.xml
     binaries/linux64/BouncingBall.so=${ball_so}
   DEPENDS koppla_test_fmu_ball)
+
+# FMUs whose own code fails: fmi2DoStep crashes (SIGSEGV) or never returns. `fmu check` runs the
+# binary in a child process and reports the signal, or the time out, and the call.
+koppla_test_fmu(BadCrashInDoStep
+  ENTRIES modelDescription.xml=${KOPPLA_FMU_SOURCES}/BouncingBall.xml
+    binaries/linux64/BouncingBall.so=$<TARGET_FILE:koppla_test_fmu_ball_crash> ${solver}
+  DEPENDS koppla_test_fmu_ball_crash)
+koppla_test_fmu(BadHangInDoStep
+  ENTRIES modelDescription.xml=${KOPPLA_FMU_SOURCES}/BouncingBall.xml
+    binaries/linux64/BouncingBall.so=$<TARGET_FILE:koppla_test_fmu_ball_hang> ${solver}
+  DEPENDS koppla_test_fmu_ball_hang)
 
 # A good FMU that allows one instance per loaded library.
 string(REPLACE "canNotUseMemoryManagementFunctions=\"true\"/>"

@@ -2,6 +2,7 @@
 // experiment's communication points, --set, paths with spaces, and every broken FMU giving one
 // line on stderr, exit code 2 (run) or 1 (check), and no temporary folder left behind.
 
+#include "fmi/FmuCheck.hpp"
 #include "fmi/TemporaryDirectory.hpp"
 
 #include "core/Table.hpp"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <iterator>
@@ -77,7 +79,12 @@ TEST_F(FmuCli, RunWritesTimeThenEveryOutputFromTheDefaultExperiment) {
     ASSERT_EQ(r.exit, 0) << r.err;
     EXPECT_NE(r.out.find("300 steps"), std::string::npos) << r.out;
     const std::string text = readTextFile(csv("b.csv"));
-    EXPECT_NE(text.find("\n# units: s,m,m/s\ntime,h,v\n0,1,0\n"), std::string::npos) << text.substr(0, 300);
+    EXPECT_EQ(text.rfind("time,h,v\n0,1,0\n", 0), 0u) << text.substr(0, 300); // a plain CSV
+    // The units beside it, in b.json.
+    const auto summary = nlohmann::json::parse(readTextFile(csv("b.json")));
+    EXPECT_EQ(summary["units"]["b.csv"]["h"], "m");
+    EXPECT_EQ(summary["units"]["b.csv"]["v"], "m/s");
+    EXPECT_EQ(summary["units"]["b.csv"]["time"], "s");
     const Table t = readCsv(csv("b.csv"));
     ASSERT_EQ(t.names, (std::vector<std::string>{"time", "h", "v"}));
     // DefaultExperiment 0 to 3 s, step 0.01 s: 301 rows including t0.
@@ -241,6 +248,47 @@ TEST_F(FmuCli, BrokenFmusFailClearly) {
     const auto missing = koppla({"fmu", "check", (kFmus / "NoSuch.fmu").string()});
     EXPECT_EQ(missing.exit, 2);
     EXPECT_NE(missing.err.find("NoSuch.fmu: no such file"), std::string::npos) << missing.err;
+}
+
+// An FMU whose own code crashes or never returns: `check` runs it in a child process, names the
+// signal (or the time out) and the FMI call, keeps the stages before it, exits 1 and leaves no
+// unzipped folder behind. fmuCheck and FMPy die with such an FMU.
+TEST_F(FmuCli, CheckSurvivesAnFmuThatCrashesOrHangs) {
+    const auto crash = koppla({"fmu", "check", (kFmus / "BadCrashInDoStep.fmu").string()});
+    EXPECT_EQ(crash.exit, 1) << crash.out << crash.err;
+    EXPECT_NE(crash.out.find("instantiate  ok"), std::string::npos) << crash.out;
+    EXPECT_NE(crash.out.find("initialize   ok"), std::string::npos) << crash.out;
+    EXPECT_NE(crash.out.find("step         FAILED the FMU's code crashed the check's process with "
+                             "SIGSEGV (Segmentation fault) in fmi2DoStep"),
+              std::string::npos)
+        << crash.out;
+    EXPECT_NE(crash.out.find("FAILED: 1 error(s)"), std::string::npos) << crash.out;
+    EXPECT_EQ(crash.leftInTmp, 0u);
+
+    const auto start = std::chrono::steady_clock::now();
+    const auto hang =
+        koppla({"fmu", "check", (kFmus / "BadHangInDoStep.fmu").string(), "--timeout", "0.5"});
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(hang.exit, 1) << hang.out << hang.err;
+    EXPECT_NE(hang.out.find("step         FAILED no answer in fmi2DoStep within 0.5 s"),
+              std::string::npos)
+        << hang.out;
+    EXPECT_LT(seconds, 20.0);
+    EXPECT_EQ(hang.leftInTmp, 0u);
+
+    // The same check in the library, in-process for the good FMU: the same stages as isolated.
+    FmuCheckOptions inProcess;
+    inProcess.isolate = false;
+    const FmuCheckReport a = checkFmu(kFmus / "BouncingBall.fmu", inProcess);
+    const FmuCheckReport b = checkFmu(kFmus / "BouncingBall.fmu");
+    ASSERT_EQ(a.stages.size(), b.stages.size());
+    for (std::size_t k = 0; k < a.stages.size(); ++k) {
+        EXPECT_EQ(a.stages[k].name, b.stages[k].name);
+        EXPECT_EQ(a.stages[k].passed, b.stages[k].passed);
+        EXPECT_EQ(a.stages[k].detail, b.stages[k].detail);
+    }
+    EXPECT_TRUE(b.passed());
 }
 
 } // namespace

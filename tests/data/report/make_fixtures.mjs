@@ -37,21 +37,25 @@ write('cosim.csv', 1e-5, 4001, [
   ['p_A#out#Value', (t) => pA(t - delta)],
 ]);
 
-// An FE stress history as `koppla fe run` writes it (elout.csv: a `# units:` line, one row per
-// element and time): elements 7 and 9 every 10 us over 1 ms; element 9 sxx = von Mises =
-// 100 MPa sin(pi t / 1 ms), element 7 half of that.
+// An FE stress history as `koppla fe run` writes it (elout.csv, a plain CSV: one row per element
+// and time; its units in summary.json beside it): elements 7 and 9 every 10 us over 1 ms;
+// element 9 sxx = von Mises = 100 MPa sin(pi t / 1 ms), element 7 half of that.
 {
-  const lines = ['# units: s,-,Pa,Pa,Pa,Pa,Pa,Pa,Pa', 'time,element,sxx,syy,szz,sxy,syz,szx,von_mises'];
+  const lines = ['time,element,sxx,syy,szz,sxy,syz,szx,von_mises'];
   for (let i = 0; i <= 100; i++) {
     const t = i * 1e-5;
     const s = 100e6 * Math.sin((Math.PI * t) / 1e-3);
     for (const [id, k] of [[7, 0.5], [9, 1]]) lines.push([num(t), id, num(k * s), 0, 0, 0, 0, 0, num(k * Math.abs(s))].join(','));
   }
   writeFileSync(new URL('elout.csv', import.meta.url), lines.join('\n') + '\n');
+  const units = { time: 's', element: '1' };
+  for (const c of ['sxx', 'syy', 'szz', 'sxy', 'syz', 'szx', 'von_mises']) units[c] = 'Pa';
+  writeFileSync(new URL('summary.json', import.meta.url),
+    JSON.stringify({ status: 'completed', units: { 'elout.csv': units } }, null, 2) + '\n');
 }
 
-// A sensor's output, whose unit only the run's summary declares (sensor.json, as `system run
-// --summary` writes it): p_A as in reference.csv.
+// A sensor's output, whose unit only the run's summary declares (sensor.json, as `system run`
+// writes it beside sensor.csv): p_A as in reference.csv.
 write('sensor.csv', 2e-5, 2001, [['p_A#out#Value', pA]]);
 writeFileSync(new URL('sensor.json', import.meta.url),
   JSON.stringify({ units: { 'sensor.csv': { time: 's', 'p_A#out#Value': 'Pa' } } }, null, 2) + '\n');

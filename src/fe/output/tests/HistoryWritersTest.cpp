@@ -54,12 +54,15 @@ TEST(HistoryWriters, NodoutRowsAreDisplacementAndVelocity) {
         EXPECT_EQ(w.rows(), 2u);
     }
     const auto l = lines(dir / "nodout.csv");
-    ASSERT_EQ(l.size(), 4u);
-    EXPECT_EQ(l[0], "# units: s,-,m,m,m,m/s,m/s,m/s");
-    EXPECT_EQ(l[1], "time,node,ux,uy,uz,vx,vy,vz");
-    EXPECT_EQ(l[2], "0.5,13,0,0.25,0,0,0,-3");
-    EXPECT_EQ(l[3], "0.5,11,0,0,0,0,0,0");
-    // koppla's own CSV reader takes the file as it is (comment skipped, header named).
+    ASSERT_EQ(l.size(), 3u); // a plain CSV: the header in line 1
+    EXPECT_EQ(l[0], "time,node,ux,uy,uz,vx,vy,vz");
+    EXPECT_EQ(l[1], "0.5,13,0,0.25,0,0,0,-3");
+    EXPECT_EQ(l[2], "0.5,11,0,0,0,0,0,0");
+    // The units, for summary.json: one per column, in order.
+    const CsvColumns& c = NodoutWriter::columns();
+    ASSERT_EQ(c.size(), 8u);
+    EXPECT_EQ(c[2], (std::pair<std::string, std::string>{"ux", "m"}));
+    EXPECT_EQ(c[7], (std::pair<std::string, std::string>{"vz", "m/s"}));
     const Table t = readCsv(dir / "nodout.csv");
     EXPECT_EQ(t.names[3], "uy");
     EXPECT_EQ(t.rowCount(), 2u);
@@ -77,10 +80,10 @@ TEST(HistoryWriters, EloutRowsHaveVonMises) {
         EXPECT_EQ(w.rows(), 4u);
     }
     const auto l = lines(dir / "elout.csv");
-    ASSERT_EQ(l.size(), 6u);
-    EXPECT_EQ(l[0], "# units: s,-,Pa,Pa,Pa,Pa,Pa,Pa,Pa");
-    EXPECT_EQ(l[1], "time,element,sxx,syy,szz,sxy,syz,szx,von_mises");
-    EXPECT_EQ(l[2], "0.0001,9,-200000000,0,0,0,0,0,200000000");
+    ASSERT_EQ(l.size(), 5u);
+    EXPECT_EQ(l[0], "time,element,sxx,syy,szz,sxy,syz,szx,von_mises");
+    EXPECT_EQ(l[1], "0.0001,9,-200000000,0,0,0,0,0,200000000");
+    EXPECT_EQ(EloutWriter::columns().back(), (std::pair<std::string, std::string>{"von_mises", "Pa"}));
     const Table t = readCsv(dir / "elout.csv");
     EXPECT_REL_NEAR(t.column("von_mises", "elout")[1], std::sqrt(3.0) * 1e6, 1e-15);
     EXPECT_EQ(t.column("element", "elout")[3], 7.0);
@@ -98,9 +101,9 @@ TEST(HistoryWriters, GlstatRowPerOutputTime) {
         w.write(0.0, 1e-7, e);
     }
     const auto l = lines(dir / "glstat.csv");
-    ASSERT_EQ(l.size(), 3u);
-    EXPECT_EQ(l[1], "time,dt,kinetic,internal,hourglass,contact,damping,external_work,total");
-    EXPECT_EQ(l[2], "0,1e-07,3,1.5,0,0,0.5,2,5");
+    ASSERT_EQ(l.size(), 2u);
+    EXPECT_EQ(l[0], "time,dt,kinetic,internal,hourglass,contact,damping,external_work,total");
+    EXPECT_EQ(l[1], "0,1e-07,3,1.5,0,0,0.5,2,5");
 }
 
 TEST(HistoryWriters, RowsAreOnDiskBeforeTheWriterCloses) {
@@ -108,7 +111,7 @@ TEST(HistoryWriters, RowsAreOnDiskBeforeTheWriterCloses) {
     const auto dir = tempDir("flush");
     GlstatWriter w(dir / "glstat.csv");
     w.write(0.0, 1e-7, {});
-    EXPECT_EQ(lines(dir / "glstat.csv").size(), 3u);
+    EXPECT_EQ(lines(dir / "glstat.csv").size(), 2u);
 }
 
 TEST(HistoryWriters, UnknownHistoryNodeIsAnError) {

@@ -3,7 +3,9 @@
    -fvisibility=hidden; FMI2_Export makes these visible), keeps all state in the instance, and
    checks the call sequence with one mask of allowed states per function, as the standard's state
    table does (FMI 2.0.5 4_2_co-simulation_api.adoc). Define OMIT_fmi2GetStringStatus to build the
-   broken variant that lacks one function. */
+   broken variant that lacks one function, CRASH_IN_DO_STEP for one whose fmi2DoStep writes
+   through a null pointer (a crashing FMU: SIGSEGV), HANG_IN_DO_STEP for one whose fmi2DoStep
+   never returns. */
 
 #include "fmi/capi/fmi2Functions.h"
 #include "model.h"
@@ -12,6 +14,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(HANG_IN_DO_STEP)
+#include <unistd.h>
+#endif
 
 typedef enum {
     Instantiated = 1 << 0,
@@ -405,6 +410,14 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
     char text[128];
     int rc;
     (void)noSetFMUStatePriorToCurrentPoint;
+#if defined(CRASH_IN_DO_STEP)
+    {
+        int* volatile nowhere = NULL;
+        *nowhere = 1;
+    }
+#elif defined(HANG_IN_DO_STEP)
+    for (;;) pause();
+#endif
     if (notAllowed(c, "fmi2DoStep", StepComplete)) return fmi2Error;
     if (!(communicationStepSize > 0.0)) {
         sprintf(text, "%g", communicationStepSize);
