@@ -13,9 +13,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <optional>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -37,28 +35,11 @@ struct ReportOptions {
     std::string select; // COLUMN=VALUE: only the rows with that value (one element of elout.csv)
 };
 
-// The SI units a writer declared for the columns of `path`: its `# units:` line (koppla's FE
-// histories), else the "units" of a run summary beside it (summary.json in its folder, as
-// `cosim run` and `fe run` write, or STEM.json, as `system run --summary` is called in the
-// main job), keyed by the file's name.
-std::map<std::string, std::string> declaredUnits(const std::filesystem::path& path, const Table& t) {
+// The SI units a writer declared for the columns of `path`: the "units" of the run summary beside
+// it (summary.json in its folder, as `cosim run` and `fe run` write, or STEM.json, as `system run`
+// and `fmu run` write), keyed by the file's name. koppla's CSVs carry no units themselves.
+std::map<std::string, std::string> declaredUnits(const std::filesystem::path& path) {
     std::map<std::string, std::string> units;
-    {
-        std::ifstream in(path);
-        std::string line;
-        for (int i = 0; i < 4 && std::getline(in, line); ++i) {
-            const std::string_view prefix = "# units:";
-            if (line.rfind(prefix, 0) != 0) continue;
-            std::stringstream fields(line.substr(prefix.size()));
-            std::string unit;
-            for (std::size_t c = 0; std::getline(fields, unit, ','); ++c) {
-                const auto a = unit.find_first_not_of(" \t\r"), b = unit.find_last_not_of(" \t\r");
-                unit = a == std::string::npos ? "" : unit.substr(a, b - a + 1);
-                if (c < t.names.size() && !unit.empty()) units[t.names[c]] = unit;
-            }
-            return units;
-        }
-    }
     const std::string name = path.filename().string();
     for (const auto& summary : {path.parent_path() / "summary.json",
                                 path.parent_path() / (path.stem().string() + ".json")}) {
@@ -108,7 +89,7 @@ void reportCommand(const ReportOptions& o) {
         f.source = path;
         f.label = std::filesystem::path(path).filename().string();
         f.table = readCsv(path);
-        f.units = declaredUnits(path, f.table);
+        f.units = declaredUnits(path);
         if (!o.select.empty()) selectRows(f.table, o.select, path);
         files.push_back(std::move(f));
     }

@@ -322,6 +322,12 @@ set_tests_properties(cli.cosim.fmu PROPERTIES FIXTURES_SETUP cosim_fmu)
 set_tests_properties(cli.cosim.fmu_check_without_server PROPERTIES FIXTURES_REQUIRED cosim_fmu)
 koppla_cli_test(cosim.run_folder 0 CMD cosim run cosim_case -o cosim_out
   OUT_REGEX "2000 steps of 1e-05 s")
+# A signal during a coupled run: the system side stops after its step and says BYE, so both
+# sides end with their output complete (stop_signal.py cosim; --stop 100: minutes of steps).
+file(COPY ${KOPPLA_COSIM_DATA}/piston.k ${KOPPLA_COSIM_DATA}/piston_cosim.k ${KOPPLA_COSIM_DATA}/piston_cosim.hmf
+  DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/cosim_case_signal)
+add_test(NAME cli.cosim.run.sigterm COMMAND ${stop_signal} TERM cosim cosim_case_signal cosim_sigterm --stop 100
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 koppla_cli_test(cosim.bad_port_name 2 CMD cosim fmu ${KOPPLA_COSIM_DATA}/bad_port_name.k -o bad.fmu
   ERR_REGEX "bad_port_name.k:5: port name '2nd_cavity'")
 koppla_cli_test(cosim.bad_reference 2 CMD cosim serve ${KOPPLA_COSIM_DATA}/piston.k --config ${KOPPLA_COSIM_DATA}/bad_reference.k

@@ -10,6 +10,11 @@
       the samples logged so far in CSV, its summary (CSV's stem .json) "interrupted" at the time
       of the last sample (within a log interval).
 
+  stop_signal.py KOPPLA SIGNAL cosim FOLDER OUT [ARGS...]
+      `koppla cosim run FOLDER -o OUT ARGS`; the signal once the FE side has written coupling rows.
+      Then: exit 128 + SIGNAL, OUT/summary.json "interrupted" at a time before the stop time,
+      system.csv plain and complete, and the FE side ended normally (its summary "completed": the
+      system side said BYE after its last step).
   stop_signal.py - - ended CSV STATUS ROWS
       after a run that ended by itself: its summary (CSV's stem .json) says STATUS, CSV is plain
       and has ROWS complete rows.
@@ -129,6 +134,35 @@ def system(koppla, sig, model, out, args):
           f"{seconds:.2f} s later, {len(r)} samples to {r[-1][0]:.6g} s written")
 
 
+def cosim(koppla, sig, folder, out, args):
+    coupling = os.path.join(out, "fe", "coupling.csv")
+
+    def ready():
+        try:
+            with open(coupling) as f:
+                return sum(1 for _ in f) >= 20
+        except OSError:
+            return False
+
+    code, seconds, err = stop([koppla, "cosim", "run", folder, "-o", out, "-q"] + args, sig, ready)
+    if code != 128 + sig:
+        fail(f"cosim run: exit {code} after the signal, expected {128 + sig}: {err}")
+    s = json.load(open(os.path.join(out, "summary.json")))
+    if s["status"] != "interrupted":
+        fail(f"summary.json: status {s['status']}, expected interrupted ({s.get('error')})")
+    if not (s["start_time_s"] < s["time_s"] < s["stop_time_s"]):
+        fail(f"summary.json: time {s['time_s']} s, expected inside {s['start_time_s']} to {s['stop_time_s']} s")
+    _, r = rows_of(os.path.join(out, "system.csv"))
+    if not r or r[-1][0] > s["time_s"] + 1e-12:
+        fail(f"system.csv: {len(r)} rows, the last at {r[-1][0] if r else None} s; the run stopped at {s['time_s']} s")
+    fe = json.load(open(os.path.join(out, "fe", "summary.json")))
+    if fe["status"] != "completed":
+        fail(f"fe/summary.json: status {fe['status']} ({fe.get('error')}), expected completed")
+    rows_of(coupling)
+    print(f"cosim run: SIG{signal.Signals(sig).name[3:]} at t = {s['time_s']:.6g} s: exit {code} "
+          f"{seconds:.2f} s later, {len(r)} system samples, the FE side ended after the BYE")
+
+
 def main():
     if len(sys.argv) < 6:
         fail(__doc__)
@@ -146,6 +180,8 @@ def main():
         fe(koppla, sig, sys.argv[4], sys.argv[5])
     elif kind == "system":
         system(koppla, sig, sys.argv[4], sys.argv[5], sys.argv[6:])
+    elif kind == "cosim":
+        cosim(koppla, sig, sys.argv[4], sys.argv[5], sys.argv[6:])
     else:
         fail(__doc__)
 
