@@ -23,6 +23,20 @@ public:
     }
 
 private:
+    // Parentheses, signs and powers nest by recursion: deeper than this is an error, not a
+    // stack overflow (a model file is outside input).
+    static constexpr int kMaxDepth = 200;
+    struct Nested {
+        Parser& parser;
+        explicit Nested(Parser& p) : parser(p) {
+            if (++parser._depth > kMaxDepth)
+                parser.error(fmt::format("nested more than {} deep", kMaxDepth));
+        }
+        ~Nested() { --parser._depth; }
+        Nested(const Nested&) = delete;
+        Nested& operator=(const Nested&) = delete;
+    };
+
     [[noreturn]] void error(const std::string& what) const {
         throw Error(fmt::format("{}: {} in expression '{}'", _context, what, _text));
     }
@@ -54,6 +68,7 @@ private:
         }
     }
     double parseUnary() {
+        const Nested nested(*this);
         if (accept('-')) return -parseUnary();
         if (accept('+')) return parseUnary();
         return parsePower();
@@ -101,6 +116,7 @@ private:
     const NameLookup& _lookup;
     std::string_view _context;
     std::size_t _pos = 0;
+    int _depth = 0;
 };
 
 } // namespace

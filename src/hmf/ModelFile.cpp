@@ -104,6 +104,10 @@ struct Loader {
     ModelFile& model;
     std::vector<std::unique_ptr<Source>> sources; // keeps external files alive
     std::vector<std::unique_ptr<Scope>> scopes;
+    // Subsystems nest by recursion: this deep at most, and no external model inside itself.
+    static constexpr int kMaxDepth = 64;
+    int depth = 0;
+    std::vector<std::filesystem::path> externalChain; // the external models being read, outermost first
 
     Scope& readParameters(const Source& src, const pugi::xml_node& sysNode, const Scope* parent,
                           const std::string& context) {
@@ -187,6 +191,12 @@ struct Loader {
 
     void readSystem(const Source& src, const pugi::xml_node& sysNode, tlm::System& system,
                     const Scope* parentScope, bool topLevel) {
+        KOPPLA_CHECK(depth < kMaxDepth, "{}: system '{}': subsystems nested more than {} deep",
+                     src.where(sysNode), system.fullName(), kMaxDepth);
+        struct Deeper {
+            int& d;
+            ~Deeper() { --d; }
+        } deeper{++depth};
         const std::string context = fmt::format("{}: system '{}'", src.path.string(), system.fullName());
         Scope& scope = readParameters(src, sysNode, parentScope, context);
         if (topLevel) applySystemOverrides(scope);
@@ -215,11 +225,25 @@ struct Loader {
                 if (obj.attribute("external_path")) {
                     auto ext = std::make_unique<Source>();
                     const auto extPath = src.path.parent_path() / obj.attribute("external_path").value();
+                    std::error_code ec;
+                    const auto canonical = std::filesystem::weakly_canonical(extPath, ec);
+                    const auto& key = ec ? extPath : canonical;
+                    const auto top = std::filesystem::weakly_canonical(model.path, ec);
+                    KOPPLA_CHECK(std::find(externalChain.begin(), externalChain.end(), key) ==
+                                         externalChain.end() && key != top,
+                                 "{}: subsystem '{}': the external model {} contains itself (a cycle "
+                                 "of external_path)",
+                                 src.where(obj), name, extPath.string());
+                    KOPPLA_CHECK(std::filesystem::is_regular_file(extPath, ec),
+                                 "{}: subsystem '{}': the external model {} is not a file",
+                                 src.where(obj), name, extPath.string());
                     loadSource(*ext, extPath);
                     const auto extSys = ext->doc.child("hopsanmodelfile").child("system");
                     KOPPLA_CHECK(extSys, "{}: no <system> in the external model", extPath.string());
                     sources.push_back(std::move(ext));
+                    externalChain.push_back(key);
                     readSystem(*sources.back(), extSys, *sub, &scope, false);
+                    externalChain.pop_back();
                 } else {
                     readSystem(src, obj, *sub, &scope, false);
                 }

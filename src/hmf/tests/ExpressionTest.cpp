@@ -55,6 +55,27 @@ TEST(Expression, Errors) {
     }
 }
 
+// Nesting is recursion: 200 levels are fine, deeper is a clear error (not a stack overflow).
+TEST(Expression, NestingIsBounded) {
+    EXPECT_DOUBLE_EQ(eval(std::string(199, '(') + "a" + std::string(199, ')')), 2.0);
+    EXPECT_DOUBLE_EQ(eval(std::string(198, '-') + "a"), 2.0); // an even count of signs
+    for (const std::string& deep :
+         {std::string(100000, '(') + "1" + std::string(100000, ')'), std::string(100000, '-') + "1",
+          [] {
+              std::string s = "2";
+              for (int k = 0; k < 100000; ++k) s += "^2";
+              return s;
+          }()}) {
+        try {
+            eval(deep);
+            FAIL() << "no error";
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find("nested more than 200 deep"), std::string::npos)
+                << e.what();
+        }
+    }
+}
+
 TEST(Expression, PlainNumber) {
     EXPECT_TRUE(isPlainNumber("1e5"));
     EXPECT_TRUE(isPlainNumber(" -3.5 "));

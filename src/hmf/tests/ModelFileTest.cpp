@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 using namespace koppla;
 
@@ -145,4 +146,32 @@ TEST(ModelFile, MissingFileAndMissingReference) {
     EXPECT_NE(errorOf([] { hmf::loadModel(kData / "nope.hmf"); }).find("nope.hmf: no such file"), std::string::npos);
     const auto validation = hmf::readValidation(kData / "bad/missing_reference.hvc");
     EXPECT_NE(errorOf([&] { hmf::runValidation(validation); }).find("no_such_reference.hvd"), std::string::npos);
+}
+
+// Subsystems nest by recursion: an external model that contains itself, directly or through
+// another, and nesting deeper than 64 levels are clear errors (not a stack overflow).
+TEST(ModelFile, SubsystemCyclesAndDepthAreBounded) {
+    const auto dir = std::filesystem::temp_directory_path() / "koppla_hmf_cycle_test";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    auto write = [&](const char* name, const std::string& objects) {
+        std::ofstream(dir / name) << "<?xml version=\"1.0\"?>\n<hopsanmodelfile hmfversion=\"0.4\">\n"
+                                     "<system typename=\"Subsystem\" name=\"S\"><objects>"
+                                  << objects << "</objects></system></hopsanmodelfile>\n";
+    };
+    write("self.hmf", "<system typename=\"Subsystem\" name=\"Inner\" external_path=\"self.hmf\"/>");
+    EXPECT_NE(errorOf([&] { hmf::loadModel(dir / "self.hmf"); }).find("contains itself"),
+              std::string::npos);
+    write("a.hmf", "<system typename=\"Subsystem\" name=\"B\" external_path=\"b.hmf\"/>");
+    write("b.hmf", "<system typename=\"Subsystem\" name=\"A\" external_path=\"./a.hmf\"/>");
+    const std::string cycle = errorOf([&] { hmf::loadModel(dir / "a.hmf"); });
+    EXPECT_NE(cycle.find("b.hmf"), std::string::npos) << cycle;
+    EXPECT_NE(cycle.find("contains itself"), std::string::npos) << cycle;
+    std::string nested;
+    for (int k = 0; k < 100; ++k) nested += "<system typename=\"Subsystem\" name=\"N" + std::to_string(k) + "\"><objects>";
+    for (int k = 0; k < 100; ++k) nested += "</objects></system>";
+    write("deep.hmf", nested);
+    EXPECT_NE(errorOf([&] { hmf::loadModel(dir / "deep.hmf"); }).find("subsystems nested more than 64 deep"),
+              std::string::npos);
+    std::filesystem::remove_all(dir);
 }
