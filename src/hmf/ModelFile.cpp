@@ -272,7 +272,10 @@ struct Loader {
     }
 
     void applySystemOverrides(Scope& scope) {
-        for (const auto& [name, value] : options.overrides) {
+        for (const auto& override : options.overrides) {
+            // Not a structured binding: the lambda captures the name (clang before 16 cannot).
+            const std::string& name = override.first;
+            const std::string& value = override.second;
             if (name.find('#') != std::string::npos) continue; // component values: after loading
             auto& params = scope.parameters();
             auto it = std::find_if(params.begin(), params.end(),
@@ -341,7 +344,7 @@ std::pair<std::string, std::string> parseOverride(std::string_view text) {
 ModelFile loadModel(const std::filesystem::path& path, const LoadOptions& options) {
     ModelFile model;
     model.path = path;
-    Loader loader{options.registry ? *options.registry : tlm::defaultRegistry(), options, model, {}, {}};
+    Loader loader{options.registry ? *options.registry : tlm::defaultRegistry(), options, model, {}, {}, 0, {}};
     loader.sources.push_back(std::make_unique<Source>());
     Source& src = *loader.sources.back();
     loadSource(src, path);

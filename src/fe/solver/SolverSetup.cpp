@@ -180,7 +180,10 @@ void Solver::Impl::buildParts() {
 
     std::map<int, std::vector<int>> byPart;
     for (std::size_t e = 0; e < ne; ++e) byPart[elementParts[e]].push_back(int(e));
-    for (const auto& [pid, elems] : byPart) {
+    for (const auto& entry : byPart) {
+        // Not a structured binding: lambdas below capture these (clang before 16 cannot).
+        const int pid = entry.first;
+        const std::vector<int>& elems = entry.second;
         const Part* part = findId(model.parts, pid);
         KOPPLA_CHECK(part, "*ELEMENT_SOLID {}: part {} does not exist", elementIds[std::size_t(elems[0])], pid);
         const Section* sec = findId(model.sections, part->section);
