@@ -24,6 +24,7 @@ SIGNAL is INT or TERM. Exit 0 on success; on failure, the reason on stderr and e
 import csv
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -77,6 +78,7 @@ def stop(cmd, sig, ready, timeout=60.0):
 
 
 def fe(koppla, sig, deck, d):
+    shutil.rmtree(d, ignore_errors=True)  # a previous run's glstat.csv would look ready
     glstat = os.path.join(d, "glstat.csv")
 
     def ready():
@@ -114,6 +116,9 @@ def fe(koppla, sig, deck, d):
 
 
 def system(koppla, sig, model, out, args):
+    for old in (out, os.path.splitext(out)[0] + ".json"):
+        if os.path.exists(old):
+            os.remove(old)
     start = time.monotonic()
     code, seconds, err = stop([koppla, "system", "run", model, "-o", out, "-q"] + args, sig,
                               lambda: time.monotonic() - start > 1.0)
@@ -135,6 +140,7 @@ def system(koppla, sig, model, out, args):
 
 
 def cosim(koppla, sig, folder, out, args):
+    shutil.rmtree(out, ignore_errors=True)  # a previous run's coupling.csv would look ready
     coupling = os.path.join(out, "fe", "coupling.csv")
 
     def ready():
