@@ -55,6 +55,17 @@ def rows_of(path):
     return header, [[float(x) for x in r] for r in data]
 
 
+def has_lines(path, n):
+    """A ready() for stop(): true once the file a run writes has n lines."""
+    def ready():
+        try:
+            with open(path) as f:
+                return sum(1 for _ in f) >= n
+        except OSError:
+            return False
+    return ready
+
+
 def stop(cmd, sig, ready, timeout=60.0):
     """Starts cmd, waits for ready() (or the timeout), sends sig, returns (exit code, seconds
     from the signal to the exit, stderr)."""
@@ -81,14 +92,8 @@ def fe(koppla, sig, deck, d):
     shutil.rmtree(d, ignore_errors=True)  # a previous run's glstat.csv would look ready
     glstat = os.path.join(d, "glstat.csv")
 
-    def ready():
-        try:
-            with open(glstat) as f:
-                return sum(1 for _ in f) >= 4
-        except OSError:
-            return False
-
-    code, seconds, err = stop([koppla, "fe", "run", deck, "-o", d, "--threads", "1"], sig, ready)
+    code, seconds, err = stop([koppla, "fe", "run", deck, "-o", d, "--threads", "1"], sig,
+                              has_lines(glstat, 4))
     if code != 128 + sig:
         fail(f"fe run: exit {code} after the signal, expected {128 + sig}: {err}")
     s = json.load(open(os.path.join(d, "summary.json")))
@@ -143,14 +148,8 @@ def cosim(koppla, sig, folder, out, args):
     shutil.rmtree(out, ignore_errors=True)  # a previous run's coupling.csv would look ready
     coupling = os.path.join(out, "fe", "coupling.csv")
 
-    def ready():
-        try:
-            with open(coupling) as f:
-                return sum(1 for _ in f) >= 20
-        except OSError:
-            return False
-
-    code, seconds, err = stop([koppla, "cosim", "run", folder, "-o", out, "-q"] + args, sig, ready)
+    code, seconds, err = stop([koppla, "cosim", "run", folder, "-o", out, "-q"] + args, sig,
+                              has_lines(coupling, 20))
     if code != 128 + sig:
         fail(f"cosim run: exit {code} after the signal, expected {128 + sig}: {err}")
     s = json.load(open(os.path.join(out, "summary.json")))
