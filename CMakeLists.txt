@@ -17,7 +17,7 @@ if(KOPPLA_FUZZ)
     message(FATAL_ERROR "KOPPLA_FUZZ needs clang (libFuzzer): use the fuzz preset")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-    -fno-omit-frame-pointer)
+    -fno-omit-frame-pointer -Wno-pass-failed) # (the sanitizers' instrumentation defeats omp simd)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -24,7 +24,8 @@ set_target_properties(koppla_cosim_fmu PROPERTIES
   LINK_DEPENDS ${KOPPLA_FMU_RUNTIME_DIR}/exports.map)
 target_link_libraries(koppla_cosim_fmu PRIVATE koppla::cosim_config koppla::link koppla_warnings)
 target_link_options(koppla_cosim_fmu PRIVATE
-  -Wl,--version-script=${KOPPLA_FMU_RUNTIME_DIR}/exports.map -Wl,--no-undefined
+  -Wl,--version-script=${KOPPLA_FMU_RUNTIME_DIR}/exports.map
+  $<$<NOT:$<BOOL:${KOPPLA_FUZZ}>>:-Wl,--no-undefined> # clang leaves the sanitizer runtime to the program
   $<$<NOT:$<CONFIG:Debug>>:-s>)
 target_compile_definitions(koppla_cosim PRIVATE
   KOPPLA_COSIM_FMU_BUILD_PATH="$<TARGET_FILE:koppla_cosim_fmu>")

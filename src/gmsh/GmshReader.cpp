@@ -233,7 +233,8 @@ GmshMesh readGmsh(const std::filesystem::path& path, const ReadOptions& options)
     });
     s.run(geo ? "read the .geo file" : "read the .msh file", [&] { ::gmsh::open(path.string()); });
     if (geo) {
-        for (const auto& [name, value] : options.parameters) {
+        for (const auto& parameter : options.parameters) {
+            const std::string& name = parameter.first;
             bool defined = false;
             s.run("check the parameters", [&] { defined = definedByGeo(onelabName(name)); });
             if (!defined) {

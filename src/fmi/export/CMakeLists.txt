@@ -15,7 +15,8 @@ set_target_properties(koppla_fmu_runtime PROPERTIES
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/runtime/exports.map)
 target_link_libraries(koppla_fmu_runtime PRIVATE koppla::hmf koppla_warnings)
 target_link_options(koppla_fmu_runtime PRIVATE
-  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/runtime/exports.map -Wl,--no-undefined
+  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/runtime/exports.map
+  $<$<NOT:$<BOOL:${KOPPLA_FUZZ}>>:-Wl,--no-undefined> # clang leaves the sanitizer runtime to the program
   $<$<NOT:$<CONFIG:Debug>>:-s>) # every FMU carries it: no debug information outside Debug builds
 
 koppla_add_library(fmi_export

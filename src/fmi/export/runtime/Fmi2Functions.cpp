@@ -49,7 +49,6 @@ constexpr unsigned kMaskDirectionalDerivative =
 constexpr unsigned kMaskSetRealInputDerivatives = Instantiated | InitializationMode | StepComplete;
 constexpr unsigned kMaskGetRealOutputDerivatives = StepComplete | StepFailed | Terminated | Failed;
 constexpr unsigned kMaskDoStep = StepComplete;
-constexpr unsigned kMaskCancelStep = 0; // never pending: steps are synchronous
 constexpr unsigned kMaskGetStatus = StepComplete | StepFailed | Terminated;
 
 struct Instance {
