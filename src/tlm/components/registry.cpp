@@ -112,6 +112,34 @@
 #include "tlm/components/signal/SignalPIlead.hpp"
 #include "tlm/components/hydraulic/HydraulicCheckValvePreLoaded.hpp"
 #include "tlm/components/hydraulic/Hydraulic42Valve.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureControlledValve.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureReducingValve.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureDropValve.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureCompensatingValve.hpp"
+#include "tlm/components/hydraulic/HydraulicOverCenterValve.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureControlled22Valve.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureControlled22Valve2.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureControlled42Valve.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureControlled42Valve2.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureControlled42Valve3.hpp"
+#include "tlm/components/hydraulic/Hydraulic42Valve2.hpp"
+#include "tlm/components/hydraulic/Hydraulic43ValveNeutralSupplyToTank.hpp"
+#include "tlm/components/hydraulic/Hydraulic43ValveNeutralToTank.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureReliefValveG.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureReducingValveG.hpp"
+#include "tlm/components/hydraulic/HydraulicCounterBalanceValveG.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureCompensatingValveG.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureControlValveG.hpp"
+#include "tlm/components/hydraulic/HydraulicValve33.hpp"
+#include "tlm/components/hydraulic/HydraulicValve43.hpp"
+#include "tlm/components/hydraulic/HydraulicValve416.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureControlValve33.hpp"
+#include "tlm/components/hydraulic/Hydraulic22PoppetValve.hpp"
+#include "tlm/components/hydraulic/Hydraulic33ShuttleValve.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureRelief2ValveG.hpp"
+#include "tlm/components/hydraulic/HydraulicOrificeCheckValveG.hpp"
+#include "tlm/components/hydraulic/HydraulicValve43LS.hpp"
+#include "tlm/components/hydraulic/HydraulicValve63OC.hpp"
 #include "tlm/components/mechanic/MechanicRotationalInertiaWithGearRatio.hpp"
 #include "tlm/components/electric/ElectricBattery.hpp"
 
@@ -243,6 +271,34 @@ Registry makeDefaultRegistry() {
     r.add<SignalPIlead>("Signal");
     r.add<HydraulicCheckValvePreLoaded>("Hydraulic");
     r.add<Hydraulic42Valve>("Hydraulic");
+    r.add<HydraulicPressureControlledValve>("Hydraulic");
+    r.add<HydraulicPressureReducingValve>("Hydraulic");
+    r.add<HydraulicPressureDropValve>("Hydraulic");
+    r.add<HydraulicPressureCompensatingValve>("Hydraulic");
+    r.add<HydraulicOverCenterValve>("Hydraulic");
+    r.add<HydraulicPressureControlled22Valve>("Hydraulic");
+    r.add<HydraulicPressureControlled22Valve2>("Hydraulic");
+    r.add<HydraulicPressureControlled42Valve>("Hydraulic");
+    r.add<HydraulicPressureControlled42Valve2>("Hydraulic");
+    r.add<HydraulicPressureControlled42Valve3>("Hydraulic");
+    r.add<Hydraulic42Valve2>("Hydraulic");
+    r.add<Hydraulic43ValveNeutralSupplyToTank>("Hydraulic");
+    r.add<Hydraulic43ValveNeutralToTank>("Hydraulic");
+    r.add<HydraulicPressureReliefValveG>("Hydraulic");
+    r.add<HydraulicPressureReducingValveG>("Hydraulic");
+    r.add<HydraulicCounterBalanceValveG>("Hydraulic");
+    r.add<HydraulicPressureCompensatingValveG>("Hydraulic");
+    r.add<HydraulicPressureControlValveG>("Hydraulic");
+    r.add<HydraulicValve33>("Hydraulic");
+    r.add<HydraulicValve43>("Hydraulic");
+    r.add<HydraulicValve416>("Hydraulic");
+    r.add<HydraulicPressureControlValve33>("Hydraulic");
+    r.add<Hydraulic22PoppetValve>("Hydraulic");
+    r.add<Hydraulic33ShuttleValve>("Hydraulic");
+    r.add<HydraulicPressureRelief2ValveG>("Hydraulic");
+    r.add<HydraulicOrificeCheckValveG>("Hydraulic");
+    r.add<HydraulicValve43LS>("Hydraulic");
+    r.add<HydraulicValve63OC>("Hydraulic");
     r.add<MechanicRotationalInertiaWithGearRatio>("Mechanic");
     r.add<ElectricBattery>("Electric");
     return r;
