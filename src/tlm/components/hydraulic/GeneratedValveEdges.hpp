@@ -69,7 +69,8 @@ bool solveGeneratedEdges(const std::array<HydraulicNode, P>& ports,
         for (const GeneratedEdge& e : edges) {
             const std::size_t a = std::size_t(e.from), b = std::size_t(e.to);
             const double dp = s[P + a] - s[P + b];
-            const double f = e.K * signedSquareL(dp, plam), df = e.K * dxSignedSquareL(dp, plam);
+            const double f = e.K * compgen::signedSquareL(dp, plam),
+                         df = e.K * compgen::dxSignedSquareL(dp, plam);
             if (e.counts != EdgeCounts::ToOnly) {
                 F[a] += f;
                 J[a][P + a] += df;
@@ -85,7 +86,7 @@ bool solveGeneratedEdges(const std::array<HydraulicNode, P>& ports,
         for (std::size_t i = 0; i < P; ++i) {
             const double p = s[P + i], on = onPositive(p);
             const double wave = c[i] + s[i] * Zc[i] * on;
-            F[P + i] = p - lowLimit(wave, 0.0);
+            F[P + i] = p - compgen::lowLimit(wave, 0.0);
             if (int(i) != lagged.port) J[P + i][i] = -(Zc[i] * dxLowLimit(wave, 0.0) * on);
             J[P + i][P + i] = 1.0;
         }

@@ -3,11 +3,12 @@
 // (docs/components/HydraulicPressureReliefValveG.md): the limit that accepts reversed bounds,
 // the lower limit, and the signed square root with a laminar region below x0,
 // signedSquareL(x, x0) = x (x0^2 + x^2)^(-1/4), which tends to sign(x) sqrt|x| for |x| >> x0.
-// The derivatives dxLimit, dxLowLimit, onPositive are in tlm/numerics/Newton.hpp.
+// The derivatives dxLimit, dxLowLimit, onPositive are in tlm/numerics/Newton.hpp. In a namespace
+// of their own: other components define their own versions of these helpers.
 
 #include <cmath>
 
-namespace koppla::tlm {
+namespace koppla::tlm::compgen {
 
 // Hopsan's limit(): the bounds are swapped when given in reverse order.
 inline double limitEither(double x, double a, double b) {
@@ -34,4 +35,4 @@ inline double dxAbs(double x) {
     return x < 0.0 ? -1.0 : 1.0;
 }
 
-} // namespace koppla::tlm
+} // namespace koppla::tlm::compgen

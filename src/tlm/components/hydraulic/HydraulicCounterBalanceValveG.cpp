@@ -8,6 +8,10 @@
 
 namespace koppla::tlm {
 
+using compgen::dxSignedSquareL;
+using compgen::lowLimit;
+using compgen::signedSquareL;
+
 void HydraulicCounterBalanceValveG::configure(Configurator& c) {
     c.description("Counterbalance valve with spool dynamics (Hopsan's generated equations), "
                   "Q-type");

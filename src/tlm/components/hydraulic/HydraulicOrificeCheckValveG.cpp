@@ -7,6 +7,9 @@
 
 namespace koppla::tlm {
 
+using compgen::dxAbs;
+using compgen::lowLimit;
+
 void HydraulicOrificeCheckValveG::configure(Configurator& c) {
     c.description("Orifice with a parallel check valve (Hopsan's generated equations), Q-type");
     c.powerPort("Pp", _pp);

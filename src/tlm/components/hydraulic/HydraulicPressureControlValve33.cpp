@@ -8,6 +8,12 @@
 
 namespace koppla::tlm {
 
+using compgen::dxAbs;
+using compgen::dxSignedSquareL;
+using compgen::limitEither;
+using compgen::lowLimit;
+using compgen::signedSquareL;
+
 void HydraulicPressureControlValve33::configure(Configurator& c) {
     c.description("Pressure controlled 3/3 valve with first-order spool dynamics (Hopsan's "
                   "generated equations), Q-type");

@@ -8,6 +8,11 @@
 
 namespace koppla::tlm {
 
+using compgen::dxAbs;
+using compgen::dxSignedSquareL;
+using compgen::lowLimit;
+using compgen::signedSquareL;
+
 void HydraulicPressureControlValveG::configure(Configurator& c) {
     c.description(
         "Pressure control valve with spool dynamics (Hopsan's generated equations), Q-type");

@@ -8,6 +8,10 @@
 
 namespace koppla::tlm {
 
+using compgen::dxSignedSquareL;
+using compgen::lowLimit;
+using compgen::signedSquareL;
+
 void HydraulicPressureReducingValveG::configure(Configurator& c) {
     c.description("Pressure reducing valve with spool dynamics (Hopsan's generated equations), "
                   "Q-type");

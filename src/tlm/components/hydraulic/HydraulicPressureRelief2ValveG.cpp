@@ -8,6 +8,10 @@
 
 namespace koppla::tlm {
 
+using compgen::dxSignedSquareL;
+using compgen::lowLimit;
+using compgen::signedSquareL;
+
 void HydraulicPressureRelief2ValveG::configure(Configurator& c) {
     c.description("Pressure relief valve with a spool mass (Hopsan's generated equations), "
                   "Q-type");

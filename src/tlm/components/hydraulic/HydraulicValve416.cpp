@@ -4,6 +4,8 @@
 
 namespace koppla::tlm {
 
+using compgen::limitEither;
+
 void HydraulicValve416::configure(Configurator& c) {
     c.description("4/3 valve of four separately actuated edges (Hopsan's generated equations), "
                   "Q-type");

@@ -4,6 +4,8 @@
 
 namespace koppla::tlm {
 
+using compgen::limitEither;
+
 void HydraulicValve43::configure(Configurator& c) {
     c.description("4/3 directional valve, spool position as input (Hopsan's generated "
                   "equations), Q-type");

@@ -4,6 +4,8 @@
 
 namespace koppla::tlm {
 
+using compgen::limitEither;
+
 void HydraulicValve63OC::configure(Configurator& c) {
     c.description("6/3 open-centre directional valve, spool position as input (Hopsan's "
                   "generated equations), Q-type");
