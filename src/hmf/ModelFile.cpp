@@ -149,6 +149,9 @@ struct Loader {
             } catch (const Error& e) {
                 throw Error(fmt::format("{}: {}", src.where(p), e.what()));
             }
+            for (const std::string& w : c.takeWarnings())
+                options.logger.warning(fmt::format("{}: component '{}' ({}): {}", src.where(p),
+                                                   c.fullName(), c.typeName(), w));
         }
     }
 

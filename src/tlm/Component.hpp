@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -188,6 +189,11 @@ public:
     // The current text of a text parameter; nullopt if there is none of that name.
     std::optional<std::string> textValue(std::string_view key) const;
 
+    // Warnings about how the model uses this component (a koppla leniency that Hopsan refuses,
+    // ...), collected while the model is read; the model loader reports them with file and line.
+    void warn(std::string message) { _warnings.push_back(std::move(message)); }
+    std::vector<std::string> takeWarnings() { return std::exchange(_warnings, {}); }
+
     double timestep() const { return _timestep; }
     // True if the compiled model connects something to this port (valid from initialize() on).
     bool isConnected(std::string_view port) const;
@@ -222,6 +228,7 @@ private:
     ComponentSpec _spec;
     System* _parent = nullptr;
     bool _disabled = false;
+    std::vector<std::string> _warnings;
 };
 
 // One entry of a system's step list: a plain function that steps one component of a known

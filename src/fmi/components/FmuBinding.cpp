@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <set>
@@ -134,7 +135,20 @@ void FmuBinding::reconfigure(tlm::Component& owner) {
     } catch (const Error& e) {
         fail(owner, e.what());
     }
-    declareVariables(owner, parsePortSpecs(owner));
+    auto ports = parsePortSpecs(owner);
+    for (const PowerPort& port : ports) {
+        const auto& info = tlm::nodeTypeInfo(port.type);
+        std::vector<std::string> unmapped;
+        for (std::size_t v = 0; v < port.variables.size(); ++v)
+            if (port.variables[v].empty()) unmapped.emplace_back(info.variables[v].symbol);
+        if (!unmapped.empty())
+            owner.warn(fmt::format(
+                "portspecs: port '{}' leaves {} unmapped; Hopsan's FMIWrapperQ refuses this model "
+                "(it needs a distinct FMU variable for every node variable; koppla's exported "
+                "FMUs offer them all)",
+                port.name, fmt::join(unmapped, ", ")));
+    }
+    declareVariables(owner, std::move(ports));
 }
 
 void FmuBinding::declareVariables(tlm::Component& owner, const std::vector<PowerPort>& ports) {

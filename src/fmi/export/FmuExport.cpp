@@ -190,7 +190,10 @@ ModelDescription describeFmu(const hmf::ModelFile& model, const ModelInterface& 
             break;
         case FmuVariableRole::Output:
             sv.causality = Causality::Output;
-            sv.variability = Variability::Continuous; // initial: calculated (the default)
+            sv.variability = Variability::Continuous;
+            // Computed in fmi2ExitInitializationMode; the start is the model's start value.
+            sv.initial = Initial::Approx;
+            sv.start = numberText(v.start);
             break;
         }
         md.modelVariables.push_back(std::move(sv));

@@ -57,8 +57,10 @@ ModelInterface describeModelInterface(const hmf::ModelFile& model) {
         const tlm::Component& c = boundary.component();
         const auto& info = tlm::nodeTypeInfo(boundary.interfaceNodeType());
         const bool signal = boundary.interfaceNodeType() == tlm::NodeType::Signal;
+        const tlm::PortSpec* port = c.spec().findPort(boundary.interfacePort());
         for (int v = 0; v < int(info.size()); ++v) {
-            if (!boundary.isInput(v) && !boundary.isOutput(v)) continue;
+            // Every node variable, the hidden ones (hydraulic T and Qdot) too: Hopsan's
+            // FMIWrapperQ maps each of a port's node variables to a distinct FMU variable.
             const auto& vi = info.variables[std::size_t(v)];
             FmuVariable fv;
             // Hopsan: a top-level signal interface is named after its component only.
@@ -66,11 +68,16 @@ ModelInterface describeModelInterface(const hmf::ModelFile& model) {
                           ? c.name()
                           : fmt::format("{}{}.{}.{}", prefixes[b], c.name(),
                                         boundary.interfacePort(), vi.symbol);
-            fv.role = boundary.isInput(v) ? FmuVariableRole::Input : FmuVariableRole::Output;
-            const tlm::PortSpec* port = c.spec().findPort(boundary.interfacePort());
+            const bool input = boundary.isInput(v);
+            fv.role = input ? FmuVariableRole::Input : FmuVariableRole::Output;
             fv.unit = signal ? (port ? port->unit : "") : std::string(vi.unit);
-            fv.description = fmt::format("{} of {} ({})", vi.name, c.fullName(), c.typeName());
-            fv.start = boundary.external(v);
+            fv.description = fmt::format("{} of {} ({}){}", vi.name, c.fullName(), c.typeName(),
+                                         vi.hidden ? "; not modelled, constant" : "");
+            // Inputs: the value used until the importer sets one. Outputs: the port's start
+            // value (initial="approx"; importers such as fmi4c read an output before the first
+            // fmi2GetReal and need one).
+            fv.start = input ? boundary.external(v)
+                             : (port ? port->startValues[std::size_t(v)] : 0.0);
             fv.boundary = b;
             fv.nodeVariable = v;
             mi.variables.push_back(std::move(fv));

@@ -171,7 +171,9 @@ TEST(FMIWrapperQ, BadPortSpecsInAModelFile) {
     std::filesystem::create_directories(dir);
     const auto fmu = dir / "laminar.fmu";
     fmi::exportFmu(kExportData / "laminar.hmf", fmu);
+    std::vector<std::string> warnings;
     auto model = [&](const std::string& specs) {
+        warnings.clear();
         const auto path = dir / "q.hmf";
         writeTextFile(path, R"(<?xml version="1.0"?>
 <hopsanmodelfile>
@@ -191,6 +193,7 @@ TEST(FMIWrapperQ, BadPortSpecsInAModelFile) {
 )");
         hmf::LoadOptions o;
         o.registry = &fmi::fmiRegistry();
+        o.logger = Logger([&](LogLevel, std::string_view m) { warnings.emplace_back(m); });
         return errorOf([&] { hmf::loadModel(path, o); });
     };
     const std::string count = model("NodeHydraulic,Pin.P1.q,Pin.P1.p,Pin.P1.c,Pin.P1.Zc");
@@ -207,7 +210,18 @@ TEST(FMIWrapperQ, BadPortSpecsInAModelFile) {
               std::string::npos);
     EXPECT_NE(model("NodeElectric,a,b").find("unsupported node type 'NodeElectric'"),
               std::string::npos);
+    // Every node variable mapped, as Hopsan's FMIWrapperQ needs (the export offers T and Qdot):
+    // no warning.
+    EXPECT_EQ(model("NodeHydraulic:Port,Pin.P1.q,Pin.P1.p,Pin.P1.T,Pin.P1.c,Pin.P1.Zc,Pin.P1.Qdot"),
+              "(no error)");
+    EXPECT_TRUE(warnings.empty()) << warnings.front();
+    // Empty entries: koppla runs it, but says that Hopsan would not, at the parameter's line.
     EXPECT_EQ(model("NodeHydraulic:Port,Pin.P1.q,Pin.P1.p,,Pin.P1.c,Pin.P1.Zc,"), "(no error)");
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("q.hmf:9: component 'F' (FMIWrapperQ): portspecs: port 'Port' "
+                               "leaves T, Qdot unmapped; Hopsan's FMIWrapperQ refuses"),
+              std::string::npos)
+        << warnings[0];
     std::filesystem::remove_all(dir);
 }
 

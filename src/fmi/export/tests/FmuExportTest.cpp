@@ -45,8 +45,10 @@ TEST(FmuExport, ModelDescriptionOfTheExample) {
         {"timestep", fmi::Causality::Parameter, "s"},
         {"Pin.P1.q", fmi::Causality::Output, "m^3/s"},
         {"Pin.P1.p", fmi::Causality::Output, "Pa"},
+        {"Pin.P1.T", fmi::Causality::Output, "K"}, // not modelled: Hopsan's FMIWrapperQ maps it
         {"Pin.P1.c", fmi::Causality::Input, "Pa"},
         {"Pin.P1.Zc", fmi::Causality::Input, "Pa s/m^3"},
+        {"Pin.P1.Qdot", fmi::Causality::Output, "W"},
         {"p_volume", fmi::Causality::Output, ""},
         {"A_in", fmi::Causality::Parameter, "m^2"},
         {"A_out", fmi::Causality::Parameter, "m^2"},
@@ -61,10 +63,20 @@ TEST(FmuExport, ModelDescriptionOfTheExample) {
         EXPECT_EQ(v.effectiveCausality(), expected[i].causality) << v.name;
         EXPECT_EQ(v.unit, expected[i].unit) << v.name;
     }
-    EXPECT_EQ(*md.modelVariables[3].start, "100000"); // c starts at the node default 1e5 Pa
-    EXPECT_EQ(*md.modelVariables[6].start, "1e-06");  // A_in as the model file has it
+    EXPECT_EQ(*md.modelVariables[4].start, "100000"); // c starts at the node default 1e5 Pa
+    EXPECT_EQ(*md.modelVariables[8].start, "1e-06");  // A_in as the model file has it
+    // Every output has a start (initial="approx": fmi4c reads outputs before the first step),
+    // Hopsan's node defaults here: q 0, p 1e5 Pa, T 293 K, Qdot 0, the signal 0.
+    const std::pair<std::size_t, const char*> starts[] = {
+        {1, "0"}, {2, "100000"}, {3, "293"}, {6, "0"}, {7, "0"}};
+    for (const auto& [index, start] : starts) {
+        const auto& v = md.modelVariables[index];
+        EXPECT_EQ(v.effectiveInitial(), fmi::Initial::Approx) << v.name;
+        ASSERT_TRUE(v.start.has_value()) << v.name;
+        EXPECT_EQ(*v.start, start) << v.name;
+    }
 
-    // Outputs and InitialUnknowns: the three outputs, 1-based.
+    // Outputs and InitialUnknowns: the five outputs, 1-based.
     std::vector<std::size_t> outputs, initial;
     for (const auto& u : md.modelStructure.outputs) {
         outputs.push_back(u.index);
@@ -72,7 +84,7 @@ TEST(FmuExport, ModelDescriptionOfTheExample) {
         EXPECT_TRUE(u.dependencies->empty()); // no direct feedthrough across the TLM delay
     }
     for (const auto& u : md.modelStructure.initialUnknowns) initial.push_back(u.index);
-    EXPECT_EQ(outputs, (std::vector<std::size_t>{2, 3, 6}));
+    EXPECT_EQ(outputs, (std::vector<std::size_t>{2, 3, 4, 7, 8}));
     EXPECT_EQ(initial, outputs);
 
     // Units with their SI exponents: Pa = kg m^-1 s^-2.

@@ -13,9 +13,9 @@ using koppla::testing::kExportData;
 
 namespace {
 
-// laminar.hmf's value references: 0 timestep, 1 Pin.P1.q, 2 Pin.P1.p, 3 Pin.P1.c, 4 Pin.P1.Zc,
-// 5 u, 6 y, 7 Kc, 8 p_t, 9 gain.
-enum Vr : fmi2ValueReference { kStep, kQ, kP, kC, kZc, kU, kY, kKc, kPt, kGain };
+// laminar.hmf's value references: 0 timestep, 1 Pin.P1.q, 2 Pin.P1.p, 3 Pin.P1.T, 4 Pin.P1.c,
+// 5 Pin.P1.Zc, 6 Pin.P1.Qdot, 7 u, 8 y, 9 Kc, 10 p_t, 11 gain.
+enum Vr : fmi2ValueReference { kStep, kQ, kP, kT, kC, kZc, kQdot, kU, kY, kKc, kPt, kGain };
 
 // TLM.md §4, laminar orifice between (c, Zc) and a tank (c2 = p_t, Zc2 = 0).
 double flow(double c, double Zc, double Kc, double pt) {

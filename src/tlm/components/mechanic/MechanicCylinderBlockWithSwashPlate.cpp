@@ -22,8 +22,15 @@ void MechanicCylinderBlockWithSwashPlate::configure(Configurator& c) {
 
 void MechanicCylinderBlockWithSwashPlate::initialize() {
     if (!(_J > 0.0)) fail("J must be positive, got {}", _J);
-    for (const auto& piston : _p1) piston.me() = 0.02; // Hopsan's fixed equivalent piston mass
-    _startX = _p1.empty() ? 0.0 : _p1[0].x();
+    // As Hopsan (getSafeMultiPortNodeDataPtr with a default value), the block clears the
+    // pistons' nodes when it initializes, after the C-type pistons did: f, x, v, c, Zc and me
+    // become 0. A piston's start position in the model reaches only the piston's own
+    // initialize(); the strokes are centred on x = 0 (Hopsan's startX, read after the clearing).
+    // Then the fixed equivalent piston mass, 0.02 kg.
+    for (const auto& piston : _p1) {
+        piston.f() = piston.x() = piston.v() = piston.c() = piston.Zc() = 0.0;
+        piston.me() = 0.02;
+    }
     const double t2 = _p2.T();
     _a2 = _p2.a();
     const double B = _B();
@@ -67,7 +74,7 @@ void MechanicCylinderBlockWithSwashPlate::step(double) {
         const double phase = a1 - offset - spacing * double(i);
         const MechanicNode& piston = _p1[i];
         piston.v() = s * std::cos(phase) * w1;
-        piston.x() = _startX + s * std::sin(phase);
+        piston.x() = s * std::sin(phase); // Hopsan's startX: 0 (see initialize())
         piston.f() = piston.c() + piston.Zc() * piston.v();
     }
     _torque.set(-t2);

@@ -20,7 +20,7 @@ private:
     SignalIn _B, _r, _offset, _angle;
     SignalOut _torque, _movement;
     double _J = 0.1, _mp = 0.001, _rp = 0.01;
-    double _startX = 0.0, _a2 = 0.0;
+    double _a2 = 0.0;
     SecondOrderTransferFunction _filterA; // a2 = u / (J s^2 + b s)
     FirstOrderTransferFunction _filterW;  // w2 = u / (J s + b)
 };
