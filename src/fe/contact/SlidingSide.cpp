@@ -56,18 +56,30 @@ void SlidingSide::compute(const std::vector<double>& xL, const std::vector<doubl
                           const std::vector<double>& vPredicted,
                           const std::vector<double>& mL, double dt, int threads) {
     const auto nNode = static_cast<std::int64_t>(nodes.size());
-    // Node normals: the area-weighted mean of the own segments' normals (fixed order).
+    // No candidate pair since the last search (the surfaces are apart by more than the reach):
+    // no node can be in contact until the next search, so there is nothing to compute.
+    if (_search.pairCount() == 0) {
+        std::fill(_segment.begin(), _segment.end(), -1);
+        return;
+    }
+    // Node normals: the area-weighted mean of the own segments' normals (fixed order), for the
+    // nodes that have candidates.
     if (_slot.size() != mL.size()) {
         _slot.assign(mL.size(), -1);
         for (std::size_t i = 0; i < nodes.size(); ++i) _slot[nodes[i]] = static_cast<int>(i);
     }
     _nodeNormal.assign(nodes.size(), {0.0, 0.0, 0.0});
     for (const auto& sn : ownSegments) {
+        const int count = sn[3] == sn[2] ? 3 : 4;
+        bool wanted = false;
+        for (int j = 0; j < count && !wanted; ++j)
+            wanted = !_search.candidates(std::size_t(_slot[sn[j]])).empty();
+        if (!wanted) continue;
         SegmentPoints pts;
-        pts.tri = sn[3] == sn[2];
+        pts.tri = count == 3;
         for (int j = 0; j < 4; ++j) pts.c[j] = at(xL, sn[j]);
         const V3 n = segmentNormalVector(pts);
-        for (int j = 0; j < (pts.tri ? 3 : 4); ++j) {
+        for (int j = 0; j < count; ++j) {
             auto& a = _nodeNormal[_slot[sn[j]]];
             a = add(a, n);
         }
