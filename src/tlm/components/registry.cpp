@@ -2,6 +2,14 @@
 #include "tlm/Registry.hpp"
 
 #include "tlm/components/connectivity/InterfaceComponent.hpp"
+#include "tlm/components/connectivity/MechanicRotationalInterfaceC.hpp"
+#include "tlm/components/connectivity/MechanicRotationalInterfaceQ.hpp"
+#include "tlm/components/connectivity/ElectricInterfaceC.hpp"
+#include "tlm/components/connectivity/ElectricInterfaceQ.hpp"
+#include "tlm/components/connectivity/HydraulicInterfaceTLM.hpp"
+#include "tlm/components/connectivity/MechanicInterfaceTLM.hpp"
+#include "tlm/components/connectivity/MechanicRotationalInterfaceTLM.hpp"
+#include "tlm/components/connectivity/ElectricInterfaceTLM.hpp"
 #include "tlm/components/hydraulic/HydraulicLaminarOrifice.hpp"
 #include "tlm/components/hydraulic/HydraulicPressureSensor.hpp"
 #include "tlm/components/hydraulic/HydraulicTankC.hpp"
@@ -34,6 +42,32 @@
 #include "tlm/components/mechanic/MechanicTranslationalMass.hpp"
 #include "tlm/components/mechanic/MechanicTranslationalSpring.hpp"
 #include "tlm/components/mechanic/MechanicVelocityTransformer.hpp"
+#include "tlm/components/mechanic/MechanicTranslationalMassWithCoulombFriction.hpp"
+#include "tlm/components/mechanic/MechanicTranslationalMassWithCoulombFrictionAndMultiPorts.hpp"
+#include "tlm/components/mechanic/MechanicMultiPortTranslationalMass.hpp"
+#include "tlm/components/mechanic/MechanicTranslationalLosslessConnector.hpp"
+#include "tlm/components/mechanic/MechanicTranslationalMassWithLever.hpp"
+#include "tlm/components/mechanic/MechanicPulley.hpp"
+#include "tlm/components/mechanic/MechanicRotationalInertiaWithSingleGear.hpp"
+#include "tlm/components/mechanic/MechanicGearShaft.hpp"
+#include "tlm/components/mechanic/MechanicGear.hpp"
+#include "tlm/components/mechanic/MechanicGearClutch.hpp"
+#include "tlm/components/mechanic/MechanicJLink.hpp"
+#include "tlm/components/mechanic/MechanicJLink2.hpp"
+#include "tlm/components/mechanic/MechanicVehicle1D.hpp"
+#include "tlm/components/mechanic/MechanicMkcload1D.hpp"
+#include "tlm/components/mechanic/MechanicM2load1D.hpp"
+#include "tlm/components/mechanic/MechanicRotationalInertiaWithCoulombFriction.hpp"
+#include "tlm/components/mechanic/MechanicFixedPositionMultiPort.hpp"
+#include "tlm/components/mechanic/MechanicTranslationalCSource.hpp"
+#include "tlm/components/mechanic/MechanicTranslationalQSource.hpp"
+#include "tlm/components/mechanic/MechanicNodeSensor.hpp"
+#include "tlm/components/mechanic/MechanicTranslationalSpringWithSlack.hpp"
+#include "tlm/components/mechanic/MechanicRackAndPinion.hpp"
+#include "tlm/components/mechanic/MechanicBallScrew.hpp"
+#include "tlm/components/mechanic/MechanicWormDrive.hpp"
+#include "tlm/components/mechanic/MechanicSpring.hpp"
+#include "tlm/components/mechanic/MechanicSwashPlate.hpp"
 #include "tlm/components/signal/SignalSink.hpp"
 #include "tlm/components/signal/SignalStep.hpp"
 #include "tlm/components/signal/SignalConstant.hpp"
@@ -153,6 +187,32 @@ Registry makeDefaultRegistry() {
     r.add<MechanicTranslationalMass>("Mechanic");
     r.add<MechanicTranslationalSpring>("Mechanic");
     r.add<MechanicVelocityTransformer>("Mechanic");
+    r.add<MechanicTranslationalMassWithCoulombFriction>("Mechanic");
+    r.add<MechanicTranslationalMassWithCoulombFrictionAndMultiPorts>("Mechanic");
+    r.add<MechanicMultiPortTranslationalMass>("Mechanic");
+    r.add<MechanicTranslationalLosslessConnector>("Mechanic");
+    r.add<MechanicTranslationalMassWithLever>("Mechanic");
+    r.add<MechanicPulley>("Mechanic");
+    r.add<MechanicRotationalInertiaWithSingleGear>("Mechanic");
+    r.add<MechanicGearShaft>("Mechanic");
+    r.add<MechanicGear>("Mechanic");
+    r.add<MechanicGearClutch>("Mechanic");
+    r.add<MechanicJLink>("Mechanic");
+    r.add<MechanicJLink2>("Mechanic");
+    r.add<MechanicVehicle1D>("Mechanic");
+    r.add<MechanicMkcload1D>("Mechanic");
+    r.add<MechanicM2load1D>("Mechanic");
+    r.add<MechanicRotationalInertiaWithCoulombFriction>("Mechanic");
+    r.add<MechanicFixedPositionMultiPort>("Mechanic");
+    r.add<MechanicTranslationalCSource>("Mechanic");
+    r.add<MechanicTranslationalQSource>("Mechanic");
+    r.add<MechanicNodeSensor>("Mechanic");
+    r.add<MechanicTranslationalSpringWithSlack>("Mechanic");
+    r.add<MechanicRackAndPinion>("Mechanic");
+    r.add<MechanicBallScrew>("Mechanic");
+    r.add<MechanicWormDrive>("Mechanic");
+    r.add<MechanicSpring>("Mechanic");
+    r.add<MechanicSwashPlate>("Mechanic");
     r.add<SignalSink>("Signal");
     r.add<SignalStep>("Signal");
     r.add<SignalConstant>("Signal");
@@ -194,6 +254,14 @@ Registry makeDefaultRegistry() {
     r.add<MechanicInterfaceQ>("Connectivity");
     r.add<SignalInputInterface>("Connectivity");
     r.add<SignalOutputInterface>("Connectivity");
+    r.add<MechanicRotationalInterfaceC>("Connectivity");
+    r.add<MechanicRotationalInterfaceQ>("Connectivity");
+    r.add<ElectricInterfaceC>("Connectivity");
+    r.add<ElectricInterfaceQ>("Connectivity");
+    r.add<HydraulicInterfaceTLM>("Connectivity");
+    r.add<MechanicInterfaceTLM>("Connectivity");
+    r.add<MechanicRotationalInterfaceTLM>("Connectivity");
+    r.add<ElectricInterfaceTLM>("Connectivity");
     r.add<Hydraulic22DirectionalValve>("Hydraulic");
     r.add<Hydraulic32DirectionalValve>("Hydraulic");
     r.add<Hydraulic42DirectionalValve>("Hydraulic");

@@ -1,0 +1,27 @@
+#pragma once
+#include "tlm/Component.hpp"
+
+namespace koppla::tlm {
+
+// A gear with an inertia Jg and damping Bg on its output Pmr2 and w1 = -gearRatio w2, Q-type
+// (Hopsan's generated MechanicGear, Special/MechanicB) (docs/components/MechanicGear.md).
+class MechanicGear final : public ComponentOf<MechanicGear, Kind::Q> {
+  public:
+    static constexpr std::string_view kTypeName = "MechanicGear";
+    void initialize() override;
+    void step(double time) override;
+
+  protected:
+    void configure(Configurator& c) override;
+
+  private:
+    RotationalNode _p1, _p2;
+    SignalIn _gearRatio, _Jg, _Bg, _myfric, _wc;
+    double _J = 0.0, _B = 0.0, _mu = 0.0, _wcv = 1.0; // read once at the start, as Hopsan does
+    // The previous solution (the Newton start) and the delayed parts of the trapezoids.
+    double _w1 = 0.0, _w2 = 0.0, _a1 = 0.0, _a2 = 0.0, _T1 = 0.0, _T2 = 0.0;
+    double _dW = 0.0, _dA2 = 0.0, _dA1 = 0.0;
+    void updateDelayedParts(double g);
+};
+
+} // namespace koppla::tlm
