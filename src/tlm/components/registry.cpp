@@ -68,6 +68,7 @@
 #include "tlm/components/mechanic/MechanicWormDrive.hpp"
 #include "tlm/components/mechanic/MechanicSpring.hpp"
 #include "tlm/components/mechanic/MechanicSwashPlate.hpp"
+#include "tlm/components/mechanic/MechanicM3load1D.hpp"
 #include "tlm/components/signal/SignalSink.hpp"
 #include "tlm/components/signal/SignalStep.hpp"
 #include "tlm/components/signal/SignalConstant.hpp"
@@ -213,6 +214,7 @@ Registry makeDefaultRegistry() {
     r.add<MechanicWormDrive>("Mechanic");
     r.add<MechanicSpring>("Mechanic");
     r.add<MechanicSwashPlate>("Mechanic");
+    r.add<MechanicM3load1D>("Mechanic");
     r.add<SignalSink>("Signal");
     r.add<SignalStep>("Signal");
     r.add<SignalConstant>("Signal");

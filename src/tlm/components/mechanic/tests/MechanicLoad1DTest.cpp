@@ -110,3 +110,78 @@ TEST(MechanicM2load1D, StrokeLimit) {
     EXPECT_NEAR(h.last("L#Pm3#Position"), -1.0, 1e-9);
     EXPECT_NEAR(h.last("L#Pm3#Velocity"), 0.0, 1e-6);
 }
+
+namespace {
+void addM3(TlmHarness& h, const double (&F)[3],
+           std::initializer_list<std::pair<const char*, double>> load) {
+    h.add("MechanicM3load1D", "L", load);
+    for (int i = 0; i < 3; ++i) {
+        const std::string n = "F" + std::to_string(i + 1);
+        h.add("MechanicForceTransformer", n, {{"F#Value", F[i]}});
+        h.connect(n, "P1", "L", "Pm" + std::to_string(i + 1));
+    }
+}
+} // namespace
+
+// Without ground friction and without dry friction the internal forces (the viscous couplings
+// b12, b13) cancel in the sum: the total momentum changes by -(F1 + F2 + F3) dt every step,
+// (to the Newton solution's rounding), while the relative motions are damped.
+TEST(MechanicM3load1D, TotalMomentum) {
+    const double F[3] = {30.0, -5.0, 10.0}, m[3] = {10.0, 1.0, 2.0}, dt = 1e-3;
+    TlmHarness h;
+    addM3(h, F,
+          {{"m1Mass#Value", m[0]},
+           {"m2Mass#Value", m[1]},
+           {"m3Mass#Value", m[2]},
+           {"m1FrictionViscousCoeff#Value", 0.0},
+           {"m2FrictionViscousCoeff#Value", 0.0},
+           {"m3FrictionViscousCoeff#Value", 0.0},
+           {"m1FrictionCoulomb#Value", 0.0},
+           {"m2FrictionCoulomb#Value", 0.0},
+           {"m3FrictionCoulomb#Value", 0.0},
+           {"m12FrictionCoulomb#Value", 0.0},
+           {"m13FrictionCoulomb#Value", 0.0}});
+    h.run(3.0, dt); // 30 time constants of the couplings
+    const auto v1 = h.series("L#Pm1#Velocity"), v2 = h.series("L#Pm2#Velocity");
+    const auto v3 = h.series("L#Pm3#Velocity");
+    const double sumF = F[0] + F[1] + F[2];
+    for (std::size_t k = 2; k < v1.size(); k += 43) {
+        const double p = m[0] * v1[k] + m[1] * v2[k] + m[2] * v3[k];
+        const double p0 = m[0] * v1[k - 1] + m[1] * v2[k - 1] + m[2] * v3[k - 1];
+        EXPECT_NEAR(p - p0, -sumF * dt, 1e-6 * sumF * dt);
+    }
+    // The couplings damp the relative motion: in the end all move with the common acceleration.
+    const std::size_t n = v1.size() - 1;
+    EXPECT_REL_NEAR(v1[n] - v1[n - 1], -sumF / (m[0] + m[1] + m[2]) * dt, 1e-6);
+    EXPECT_REL_NEAR(v2[n] - v2[n - 1], -sumF / (m[0] + m[1] + m[2]) * dt, 1e-6);
+}
+
+// Uncoupled (b12 = b13 = 0, no dry friction), each mass reaches its terminal velocity
+// v_i = -F_i / b_i (m_i v_i' = -f_i - b_i v_i); the outputs report -direction v_i and
+// offset - direction x_i.
+TEST(MechanicM3load1D, TerminalVelocitiesAndOutputs) {
+    const double F[3] = {30.0, -5.0, 10.0}, b[3] = {10.0, 2.0, 4.0};
+    TlmHarness h;
+    addM3(h, F,
+          {{"m1Mass#Value", 1.0},
+           {"m2Mass#Value", 1.0},
+           {"m3Mass#Value", 1.0},
+           {"m1FrictionViscousCoeff#Value", b[0]},
+           {"m2FrictionViscousCoeff#Value", b[1]},
+           {"m3FrictionViscousCoeff#Value", b[2]},
+           {"m12FrictionViscousCoeff#Value", 0.0},
+           {"m13FrictionViscousCoeff#Value", 0.0},
+           {"m1FrictionCoulomb#Value", 0.0},
+           {"m2FrictionCoulomb#Value", 0.0},
+           {"m3FrictionCoulomb#Value", 0.0},
+           {"m12FrictionCoulomb#Value", 0.0},
+           {"m13FrictionCoulomb#Value", 0.0},
+           {"m2Direction#Value", -1.0},
+           {"m2PositionOffset#Value", 0.5}});
+    h.run(10.0, 1e-3, 11);
+    for (int i = 0; i < 3; ++i)
+        EXPECT_REL_NEAR(h.last("L#Pm" + std::to_string(i + 1) + "#Velocity"), -F[i] / b[i], 1e-6);
+    EXPECT_EQ(h.last("L#m2Velocity#Value"), h.last("L#Pm2#Velocity"));
+    EXPECT_EQ(h.last("L#m2Position#Value"), 0.5 + h.last("L#Pm2#Position"));
+    EXPECT_REL_NEAR(h.last("L#m1FrictionForce#Value"), b[0] * h.last("L#Pm1#Velocity"), 1e-12);
+}
