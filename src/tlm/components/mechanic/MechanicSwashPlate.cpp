@@ -16,12 +16,20 @@ void MechanicSwashPlate::configure(Configurator& c) {
     c.powerMultiPort("P1", _p1);
 }
 
-// As Hopsan: the rotation starts at 0, every piston strokes about the first connection's start
-// position, and the pistons' equivalent mass is set to 0.02 kg.
+// As Hopsan: the rotation starts at 0, and every connection's node data (f, x, v, c, Zc) is set
+// to 0 here (Hopsan fetches them with a default value, which overwrites the start values and the
+// C component's first c and Zc), the equivalent mass to 0.02 kg; so the pistons stroke about 0.
 void MechanicSwashPlate::initialize() {
     if (_p1.empty()) fail("port P1 is not connected");
     _a1.initialize(_timestep, 0.0, 0.0);
-    for (const auto& n : _p1) n.me() = 0.02;
+    for (const auto& n : _p1) {
+        n.f() = 0.0;
+        n.x() = 0.0;
+        n.v() = 0.0;
+        n.c() = 0.0;
+        n.Zc() = 0.0;
+        n.me() = 0.02;
+    }
     _startX = _p1.front().x();
 }
 
