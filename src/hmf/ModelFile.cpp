@@ -144,6 +144,15 @@ struct Loader {
             std::string key = p.attribute("name").value();
             const std::string value = p.attribute("value").value();
             const std::string ptype = p.attribute("type").as_string("double");
+            // A parameter the component does not have (a model saved by another Hopsan version,
+            // a component whose parameters changed): Hopsan warns ("Failed to set parameter")
+            // and runs the model, so koppla does too. A --set of an unknown name is an error.
+            if (!c.hasValue(key) && !c.hasValue(key + "#Value")) {
+                options.logger.warning(fmt::format(
+                    "{}: component '{}' ({}): no parameter '{}'; ignored, as Hopsan does",
+                    src.where(p), c.fullName(), c.typeName(), key));
+                continue;
+            }
             try {
                 applyValue(c, key, value, ptype, scope, src.path.parent_path());
             } catch (const Error& e) {

@@ -37,8 +37,13 @@ koppla_cli_test(bad.unknown_types 2 CMD system info ${KOPPLA_HMF_DATA}/bad/unkno
   ERR_REGEX "unknown_types.hmf:8: component 'Engine': unknown component type 'HydraulicWarpDrive'; 2 more unknown types: 'HydraulicFluxCapacitor' \\(.*unknown_types.hmf:14, component 'Flux'\\), 'SignalTeleporter' \\(.*unknown_types.hmf:19, component 'Beam'\\)$")
 koppla_cli_test(bad.unknown_port 2 CMD system run ${KOPPLA_HMF_DATA}/bad/unknown_port.hmf -o bad.csv
   ERR_REGEX "unknown_port.hmf:12: component 'O' .*no port 'P7'")
-koppla_cli_test(bad.unknown_parameter 2 CMD system run ${KOPPLA_HMF_DATA}/bad/unknown_parameter.hmf -o bad.csv
-  ERR_REGEX "unknown_parameter.hmf:10: component 'O' .*no parameter 'Kq#Value'")
+# A parameter the component lacks is a warning, as in Hopsan ("Failed to set parameter"), and the
+# model runs; on the command line (--set) it is an error.
+koppla_cli_test(bad.unknown_parameter 0 CMD system run ${KOPPLA_HMF_DATA}/bad/unknown_parameter.hmf -o bad.csv
+  ERR_REGEX "warning: .*unknown_parameter.hmf:10: component 'O' .*no parameter 'Kq#Value'; ignored, as Hopsan does")
+koppla_cli_test(bad.unknown_parameter_set 2 CMD system run ${KOPPLA_HMF_DATA}/bad/unknown_parameter.hmf -o bad.csv
+  --set O#Kq=1
+  ERR_REGEX "O#Kq")
 koppla_cli_test(bad.one_power_port 2 CMD system run ${KOPPLA_HMF_DATA}/bad/one_power_port.hmf -o bad.csv
   ERR_REGEX "one_power_port.hmf: .*O#P2.*nothing at its other end")
 koppla_cli_test(bad.two_c_ports 2 CMD system run ${KOPPLA_HMF_DATA}/bad/two_c_ports.hmf -o bad.csv
