@@ -112,8 +112,44 @@
 #include "tlm/components/signal/SignalPIlead.hpp"
 #include "tlm/components/hydraulic/HydraulicCheckValvePreLoaded.hpp"
 #include "tlm/components/hydraulic/Hydraulic42Valve.hpp"
+#include "tlm/components/hydraulic/HydraulicDummyC.hpp"
+#include "tlm/components/hydraulic/HydraulicDummyQ.hpp"
+#include "tlm/components/hydraulic/HydraulicCSource.hpp"
+#include "tlm/components/hydraulic/HydraulicQSource.hpp"
+#include "tlm/components/hydraulic/HydraulicPlugQ.hpp"
+#include "tlm/components/hydraulic/HydraulicLosslessConnector.hpp"
+#include "tlm/components/hydraulic/HydraulicLosslessTConnector.hpp"
+#include "tlm/components/hydraulic/HydraulicDifferentialPressureSensor.hpp"
+#include "tlm/components/hydraulic/HydraulicNodeSensor.hpp"
+#include "tlm/components/hydraulic/HydraulicPowerSensor.hpp"
+#include "tlm/components/hydraulic/HydraulicSymmetricCylinderC.hpp"
+#include "tlm/components/hydraulic/HydraulicSpringLoadedPistonC.hpp"
+#include "tlm/components/hydraulic/HydraulicPistonAckumulator.hpp"
+#include "tlm/components/hydraulic/HydraulicOrificeG.hpp"
+#include "tlm/components/hydraulic/HydraulicCentrifugalPump.hpp"
+#include "tlm/components/hydraulic/HydraulicPressureControlledPumpG.hpp"
+#include "tlm/components/hydraulic/HydraulicPistonMkload.hpp"
+#include "tlm/components/hydraulic/HydraulicCheckValveWithOrifice.hpp"
+#include "tlm/components/hydraulic/HydraulicPilotClosableCheckValve.hpp"
+#include "tlm/components/hydraulic/HydraulicSlitOrifice.hpp"
+#include "tlm/components/hydraulic/HydraulicPiston.hpp"
+#include "tlm/components/hydraulic/HydraulicFuelTankG.hpp"
+#include "tlm/components/hydraulic/HydraulicMotorJload.hpp"
+#include "tlm/components/hydraulic/HydraulicCentrifugalPumpJ.hpp"
 #include "tlm/components/mechanic/MechanicRotationalInertiaWithGearRatio.hpp"
 #include "tlm/components/electric/ElectricBattery.hpp"
+#include "tlm/components/electric/ElectricVarResistor.hpp"
+#include "tlm/components/electric/ElectricIsource.hpp"
+#include "tlm/components/electric/ElectricSwitch.hpp"
+#include "tlm/components/electric/ElectricCapacitanceMultiPort.hpp"
+#include "tlm/components/electric/ElectricInductance.hpp"
+#include "tlm/components/electric/ElectricIcontroller.hpp"
+#include "tlm/components/electric/ElectricPWMdceq.hpp"
+#include "tlm/components/electric/ElectricMotor.hpp"
+#include "tlm/components/electric/ElectricMotorGear.hpp"
+#include "tlm/components/electric/ElectricCSource.hpp"
+#include "tlm/components/electric/ElectricQSource.hpp"
+#include "tlm/components/electric/ElectricNodeSensor.hpp"
 
 namespace koppla::tlm {
 
@@ -243,8 +279,44 @@ Registry makeDefaultRegistry() {
     r.add<SignalPIlead>("Signal");
     r.add<HydraulicCheckValvePreLoaded>("Hydraulic");
     r.add<Hydraulic42Valve>("Hydraulic");
+    r.add<HydraulicDummyC>("Hydraulic");
+    r.add<HydraulicDummyQ>("Hydraulic");
+    r.add<HydraulicCSource>("Hydraulic");
+    r.add<HydraulicQSource>("Hydraulic");
+    r.add<HydraulicPlugQ>("Hydraulic");
+    r.add<HydraulicLosslessConnector>("Hydraulic");
+    r.add<HydraulicLosslessTConnector>("Hydraulic");
+    r.add<HydraulicDifferentialPressureSensor>("Hydraulic");
+    r.add<HydraulicNodeSensor>("Hydraulic");
+    r.add<HydraulicPowerSensor>("Hydraulic");
+    r.add<HydraulicSymmetricCylinderC>("Hydraulic");
+    r.add<HydraulicSpringLoadedPistonC>("Hydraulic");
+    r.add<HydraulicPistonAckumulator>("Hydraulic");
+    r.add<HydraulicOrificeG>("Hydraulic");
+    r.add<HydraulicCentrifugalPump>("Hydraulic");
+    r.add<HydraulicPressureControlledPumpG>("Hydraulic");
+    r.add<HydraulicPistonMkload>("Hydraulic");
+    r.add<HydraulicCheckValveWithOrifice>("Hydraulic");
+    r.add<HydraulicPilotClosableCheckValve>("Hydraulic");
+    r.add<HydraulicSlitOrifice>("Hydraulic");
+    r.add<HydraulicPiston>("Hydraulic");
+    r.add<HydraulicFuelTankG>("Hydraulic");
+    r.add<HydraulicMotorJload>("Hydraulic");
+    r.add<HydraulicCentrifugalPumpJ>("Hydraulic");
     r.add<MechanicRotationalInertiaWithGearRatio>("Mechanic");
     r.add<ElectricBattery>("Electric");
+    r.add<ElectricVarResistor>("Electric");
+    r.add<ElectricIsource>("Electric");
+    r.add<ElectricSwitch>("Electric");
+    r.add<ElectricCapacitanceMultiPort>("Electric");
+    r.add<ElectricInductance>("Electric");
+    r.add<ElectricIcontroller>("Electric");
+    r.add<ElectricPWMdceq>("Electric");
+    r.add<ElectricMotor>("Electric");
+    r.add<ElectricMotorGear>("Electric");
+    r.add<ElectricCSource>("Electric");
+    r.add<ElectricQSource>("Electric");
+    r.add<ElectricNodeSensor>("Electric");
     return r;
 }
 
