@@ -150,6 +150,7 @@
 #include "tlm/components/electric/ElectricCSource.hpp"
 #include "tlm/components/electric/ElectricQSource.hpp"
 #include "tlm/components/electric/ElectricNodeSensor.hpp"
+#include "tlm/components/electric/ElectricMotorGearScrewLink.hpp"
 
 namespace koppla::tlm {
 
@@ -317,6 +318,7 @@ Registry makeDefaultRegistry() {
     r.add<ElectricCSource>("Electric");
     r.add<ElectricQSource>("Electric");
     r.add<ElectricNodeSensor>("Electric");
+    r.add<ElectricMotorGearScrewLink>("Electric");
     return r;
 }
 
