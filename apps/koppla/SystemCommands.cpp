@@ -57,7 +57,8 @@ std::filesystem::path summaryPath(const RunOptions& o, const std::string& output
     return p.replace_extension(".json");
 }
 
-// Runs to the stop time, or to a signal (then "interrupted", exit 130/143), or to an error after
+// Runs to the stop time, or to a component's stop (then "stopped" with its reason, exit 0), or to
+// a signal (then "interrupted", exit 130/143), or to an error after
 // the start (then "failed": a non-finite state, a component's error). Whatever was logged is
 // written in every case, and the summary says how the run ended.
 int runCommand(const RunOptions& o) {
@@ -91,6 +92,10 @@ int runCommand(const RunOptions& o) {
     try {
         sim.run([&](double f) { bar.update(f); });
         if (sim.interrupted()) status = "interrupted";
+        else if (sim.stopped()) { // a component ended the run (SignalStopSimulation), as Hopsan
+            status = "stopped";
+            error = sim.stopReason();
+        }
         sim.finalize();
     } catch (const Error& e) {
         status = "failed";
@@ -134,6 +139,7 @@ int runCommand(const RunOptions& o) {
         fmt::print("simulated   {} s to {} s, step {} s: {} steps, {} components{}\n", s.startTime,
                    status == "completed" ? s.stopTime : sim.time(), s.timestep, sim.stepsTaken(),
                    sim.componentCount(), status == "completed" ? "" : fmt::format(" ({})", status));
+        if (status == "stopped") fmt::print("stopped     {}\n", error);
         fmt::print("results     {} ({} samples, {} variables), summary {}\n", output,
                    sim.loggedSamples(), sim.variables().size(), summary.string());
         fmt::print("time        {:.4f} s simulation ({:.2f} ns per component-step), {:.3f} s in all\n",

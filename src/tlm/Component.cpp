@@ -178,6 +178,13 @@ void Configurator::disableStartValue(std::string_view port, int variable) {
 
 // --- Component ----------------------------------------------------------------------------------
 
+void Component::stopSimulation(double time, std::string_view reason) {
+    if (!_stopRequest || _stopRequest->requested) return;
+    _stopRequest->requested = true;
+    _stopRequest->time = time;
+    _stopRequest->reason = std::string(reason);
+}
+
 std::string Component::fullName() const {
     std::string prefix;
     for (const System* s = _parent; s && s->parent(); s = s->parent()) prefix = s->name() + "$" + prefix;

@@ -140,6 +140,15 @@ private:
 };
 
 class System;
+
+// A component's request to end the run after the current step (Hopsan's stopSimulation(), e.g.
+// SignalStopSimulation). Owned by the Simulation; the first request is kept.
+struct StopRequest {
+    bool requested = false;
+    double time = 0.0;
+    std::string reason;
+};
+
 using StepFunction = void (*)(Component*, double);
 
 class Component {
@@ -211,6 +220,10 @@ protected:
                                 fmt::format(format, std::forward<Args>(args)...)));
     }
 
+    // Ends the run after the current step, as Hopsan's stopSimulation(): the step is completed
+    // (all components, then the log) and the simulation reports `reason`. Not for errors (fail()).
+    void stopSimulation(double time, std::string_view reason);
+
     double _timestep = 0.0;  // this component's step, set before initialize()
     double _startTime = 0.0; // simulation start time
     double _stopTime = 0.0;
@@ -221,6 +234,7 @@ private:
     std::string _name;
     ComponentSpec _spec;
     System* _parent = nullptr;
+    StopRequest* _stopRequest = nullptr; // set by the Simulation
     bool _disabled = false;
 };
 

@@ -262,6 +262,7 @@ void Simulation::compile() {
             }
             c->_startTime = _settings.startTime;
             c->_stopTime = _settings.stopTime;
+            c->_stopRequest = &_stop;
         }
         s->_startTime = _settings.startTime;
         s->_stopTime = _settings.stopTime;
@@ -477,6 +478,7 @@ void Simulation::initialize() {
     _time = _settings.startTime;
     _stepsTaken = 0;
     _logCount = 0;
+    _stop = StopRequest{};
     for (System* s : m.systems) s->_time = _settings.startTime;
 
     // Start values (Hopsan's loadStartValues): a node takes the start values of its C-type power
@@ -558,6 +560,11 @@ void Simulation::run(const ProgressCallback& progress) {
                 nextProgress += chunk;
             }
         }
+        if (_stop.requested) { // after the step, as Hopsan
+            _stepsTaken = i;
+            _time = time;
+            return;
+        }
         if (_stopFlag && _stopFlag->load(std::memory_order_relaxed) != 0) {
             _stepsTaken = i;
             _time = time;
@@ -577,6 +584,7 @@ void Simulation::advance(std::size_t steps) {
         _model.stepInner(_time);
         ++_stepsTaken;
         logSample();
+        if (_stop.requested) break;
     }
 }
 

@@ -50,11 +50,15 @@ public:
     // Runs all steps to the stop time. `progress` is called about 200 times. With a stop flag set
     // (setStopFlag), a non-zero flag ends the run after the current step (interrupted()). Throws
     // NonFiniteState at the first logged sample that holds a NaN or an infinity, naming the
-    // variable and the time; the samples up to it stay logged.
+    // variable and the time; the samples up to it stay logged. A component's stop request
+    // (stopped()) ends the run after the step that made it.
     void run(const ProgressCallback& progress = {});
     // Read after every step of run(): a signal handler's flag (nullptr: none).
     void setStopFlag(const std::atomic<int>* flag) { _stopFlag = flag; }
     bool interrupted() const { return _interrupted; }
+    // True if a component ended the run (Component::stopSimulation); then stopReason() says why.
+    bool stopped() const { return _stop.requested; }
+    const std::string& stopReason() const { return _stop.reason; }
     void finalize();
     // Takes `steps` more steps from wherever the run stands, past the stop time if need be (an
     // FMU's fmi2DoStep: the importer, not the model file, decides how far to go). Time
@@ -112,6 +116,7 @@ private:
     bool _initialized = false;
     bool _interrupted = false;
     const std::atomic<int>* _stopFlag = nullptr;
+    StopRequest _stop;
     std::unique_ptr<Impl> _impl;
 };
 

@@ -110,6 +110,11 @@
 #include "tlm/components/mechanic/MechanicTorsionalSpring.hpp"
 #include "tlm/components/signal/SignalPID.hpp"
 #include "tlm/components/signal/SignalPIlead.hpp"
+#include "tlm/components/signal/SignalVariableTimeDelay.hpp"
+#include "tlm/components/signal/SignalStaircase.hpp"
+#include "tlm/components/signal/SignalNoiseGenerator.hpp"
+#include "tlm/components/signal/SignalStopSimulation.hpp"
+#include "tlm/components/signal/SignalAdditiveNoise.hpp"
 #include "tlm/components/hydraulic/HydraulicCheckValvePreLoaded.hpp"
 #include "tlm/components/hydraulic/Hydraulic42Valve.hpp"
 #include "tlm/components/mechanic/MechanicRotationalInertiaWithGearRatio.hpp"
@@ -241,6 +246,11 @@ Registry makeDefaultRegistry() {
     r.add<MechanicTorsionalSpring>("Mechanic");
     r.add<SignalPID>("Signal");
     r.add<SignalPIlead>("Signal");
+    r.add<SignalVariableTimeDelay>("Signal");
+    r.add<SignalStaircase>("Signal");
+    r.add<SignalNoiseGenerator>("Signal");
+    r.add<SignalStopSimulation>("Signal");
+    r.add<SignalAdditiveNoise>("Signal");
     r.add<HydraulicCheckValvePreLoaded>("Hydraulic");
     r.add<Hydraulic42Valve>("Hydraulic");
     r.add<MechanicRotationalInertiaWithGearRatio>("Mechanic");
