@@ -110,10 +110,37 @@
 #include "tlm/components/mechanic/MechanicTorsionalSpring.hpp"
 #include "tlm/components/signal/SignalPID.hpp"
 #include "tlm/components/signal/SignalPIlead.hpp"
+#include "tlm/components/signal/SignalSqrt.hpp"
+#include "tlm/components/signal/SignalSquare.hpp"
+#include "tlm/components/signal/SignalPower.hpp"
+#include "tlm/components/signal/SignalExp.hpp"
+#include "tlm/components/signal/SignalLog.hpp"
+#include "tlm/components/signal/SignalLog10.hpp"
+#include "tlm/components/signal/SignalCos.hpp"
+#include "tlm/components/signal/SignalAcos.hpp"
+#include "tlm/components/signal/SignalAsin.hpp"
+#include "tlm/components/signal/SignalAtan.hpp"
+#include "tlm/components/signal/SignalAtan2.hpp"
+#include "tlm/components/signal/SignalCosh.hpp"
+#include "tlm/components/signal/SignalSinh.hpp"
+#include "tlm/components/signal/SignalTanh.hpp"
+#include "tlm/components/signal/SignalDualRoute.hpp"
+#include "tlm/components/signal/SignalQuadRoute.hpp"
 #include "tlm/components/signal/SignalVariableTimeDelay.hpp"
 #include "tlm/components/signal/SignalStaircase.hpp"
 #include "tlm/components/signal/SignalNoiseGenerator.hpp"
+#include "tlm/components/signal/SignalSegare.hpp"
+#include "tlm/components/signal/SignalDxSegare.hpp"
 #include "tlm/components/signal/SignalStopSimulation.hpp"
+#include "tlm/components/signal/SignalSin.hpp"
+#include "tlm/components/signal/SignalCeil.hpp"
+#include "tlm/components/signal/SignalFloor.hpp"
+#include "tlm/components/signal/SignalRound.hpp"
+#include "tlm/components/signal/SignalMax.hpp"
+#include "tlm/components/signal/SignalMin.hpp"
+#include "tlm/components/signal/SignalSign.hpp"
+#include "tlm/components/signal/SignalSub.hpp"
+#include "tlm/components/signal/SignalTimestep.hpp"
 #include "tlm/components/signal/SignalAdditiveNoise.hpp"
 #include "tlm/components/hydraulic/HydraulicCheckValvePreLoaded.hpp"
 #include "tlm/components/hydraulic/Hydraulic42Valve.hpp"
@@ -246,10 +273,37 @@ Registry makeDefaultRegistry() {
     r.add<MechanicTorsionalSpring>("Mechanic");
     r.add<SignalPID>("Signal");
     r.add<SignalPIlead>("Signal");
+    r.add<SignalSqrt>("Signal");
+    r.add<SignalSquare>("Signal");
+    r.add<SignalPower>("Signal");
+    r.add<SignalExp>("Signal");
+    r.add<SignalLog>("Signal");
+    r.add<SignalLog10>("Signal");
+    r.add<SignalCos>("Signal");
+    r.add<SignalAcos>("Signal");
+    r.add<SignalAsin>("Signal");
+    r.add<SignalAtan>("Signal");
+    r.add<SignalAtan2>("Signal");
+    r.add<SignalCosh>("Signal");
+    r.add<SignalSinh>("Signal");
+    r.add<SignalTanh>("Signal");
+    r.add<SignalDualRoute>("Signal");
+    r.add<SignalQuadRoute>("Signal");
     r.add<SignalVariableTimeDelay>("Signal");
     r.add<SignalStaircase>("Signal");
     r.add<SignalNoiseGenerator>("Signal");
+    r.add<SignalSegare>("Signal");
+    r.add<SignalDxSegare>("Signal");
     r.add<SignalStopSimulation>("Signal");
+    r.add<SignalSin>("Signal");
+    r.add<SignalCeil>("Signal");
+    r.add<SignalFloor>("Signal");
+    r.add<SignalRound>("Signal");
+    r.add<SignalMax>("Signal");
+    r.add<SignalMin>("Signal");
+    r.add<SignalSign>("Signal");
+    r.add<SignalSub>("Signal");
+    r.add<SignalTimestep>("Signal");
     r.add<SignalAdditiveNoise>("Signal");
     r.add<HydraulicCheckValvePreLoaded>("Hydraulic");
     r.add<Hydraulic42Valve>("Hydraulic");

@@ -1,0 +1,21 @@
+#include "tlm/components/signal/SignalLog.hpp"
+
+#include <cmath>
+
+namespace koppla::tlm {
+
+void SignalLog::configure(Configurator& c) {
+    c.description("out = log(in); error = 1 outside its domain");
+    c.input("in", "", "", 0.0, _in);
+    c.output("out", "log(in)", "", _out);
+    c.output("error", "error", "", _error);
+}
+
+void SignalLog::step(double) {
+    const double x = _in();
+    const bool outside = x <= 0.0;
+    _out.set(outside ? 0.0 : std::log(x));
+    _error.set(outside ? 1.0 : 0.0);
+}
+
+} // namespace koppla::tlm
