@@ -126,6 +126,10 @@
 #include "tlm/components/signal/SignalTanh.hpp"
 #include "tlm/components/signal/SignalDualRoute.hpp"
 #include "tlm/components/signal/SignalQuadRoute.hpp"
+#include "tlm/components/signal/SignalFirstOrderTransferFunction.hpp"
+#include "tlm/components/signal/SignalSecondOrderTransferFunction.hpp"
+#include "tlm/components/signal/SignalFirstOrderFilter.hpp"
+#include "tlm/components/signal/SignalPID2.hpp"
 #include "tlm/components/signal/SignalVariableTimeDelay.hpp"
 #include "tlm/components/signal/SignalStaircase.hpp"
 #include "tlm/components/signal/SignalNoiseGenerator.hpp"
@@ -140,6 +144,8 @@
 #include "tlm/components/signal/SignalMin.hpp"
 #include "tlm/components/signal/SignalSign.hpp"
 #include "tlm/components/signal/SignalSub.hpp"
+#include "tlm/components/signal/SignalHP2Filter.hpp"
+#include "tlm/components/signal/SignalSecondOrderFilter.hpp"
 #include "tlm/components/signal/SignalTimestep.hpp"
 #include "tlm/components/signal/SignalAdditiveNoise.hpp"
 #include "tlm/components/hydraulic/HydraulicCheckValvePreLoaded.hpp"
@@ -289,6 +295,10 @@ Registry makeDefaultRegistry() {
     r.add<SignalTanh>("Signal");
     r.add<SignalDualRoute>("Signal");
     r.add<SignalQuadRoute>("Signal");
+    r.add<SignalFirstOrderTransferFunction>("Signal");
+    r.add<SignalSecondOrderTransferFunction>("Signal");
+    r.add<SignalFirstOrderFilter>("Signal");
+    r.add<SignalPID2>("Signal");
     r.add<SignalVariableTimeDelay>("Signal");
     r.add<SignalStaircase>("Signal");
     r.add<SignalNoiseGenerator>("Signal");
@@ -303,6 +313,8 @@ Registry makeDefaultRegistry() {
     r.add<SignalMin>("Signal");
     r.add<SignalSign>("Signal");
     r.add<SignalSub>("Signal");
+    r.add<SignalHP2Filter>("Signal");
+    r.add<SignalSecondOrderFilter>("Signal");
     r.add<SignalTimestep>("Signal");
     r.add<SignalAdditiveNoise>("Signal");
     r.add<HydraulicCheckValvePreLoaded>("Hydraulic");
