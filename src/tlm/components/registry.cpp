@@ -147,7 +147,25 @@
 #include "tlm/components/signal/SignalHP2Filter.hpp"
 #include "tlm/components/signal/SignalSecondOrderFilter.hpp"
 #include "tlm/components/signal/SignalTimestep.hpp"
+#include "tlm/components/signal/SignalFFB.hpp"
+#include "tlm/components/signal/SignalFFBand.hpp"
+#include "tlm/components/signal/SignalFFBandIn.hpp"
+#include "tlm/components/signal/SignalFFBloop.hpp"
+#include "tlm/components/signal/SignalFFBloopIn.hpp"
+#include "tlm/components/signal/SignalFFBor.hpp"
+#include "tlm/components/signal/SignalFFBorIn.hpp"
+#include "tlm/components/signal/SignalSteadyStateIdentifier.hpp"
+#include "tlm/components/signal/Signal1DLookupTable.hpp"
+#include "tlm/components/signal/Signal2DLookupTable.hpp"
+#include "tlm/components/signal/Signal3DLookupTable.hpp"
+#include "tlm/components/signal/Signal1DPLOLookupTable.hpp"
+#include "tlm/components/signal/SignalCounter.hpp"
+#include "tlm/components/signal/SignalJKlatch.hpp"
+#include "tlm/components/signal/SignalXor.hpp"
 #include "tlm/components/signal/SignalAdditiveNoise.hpp"
+#include "tlm/components/signal/SignalDeadZone.hpp"
+#include "tlm/components/signal/SignalHysteresis.hpp"
+#include "tlm/components/signal/SignalSampleAndHold.hpp"
 #include "tlm/components/hydraulic/HydraulicCheckValvePreLoaded.hpp"
 #include "tlm/components/hydraulic/Hydraulic42Valve.hpp"
 #include "tlm/components/mechanic/MechanicRotationalInertiaWithGearRatio.hpp"
@@ -316,7 +334,25 @@ Registry makeDefaultRegistry() {
     r.add<SignalHP2Filter>("Signal");
     r.add<SignalSecondOrderFilter>("Signal");
     r.add<SignalTimestep>("Signal");
+    r.add<SignalFFB>("Signal");
+    r.add<SignalFFBand>("Signal");
+    r.add<SignalFFBandIn>("Signal");
+    r.add<SignalFFBloop>("Signal");
+    r.add<SignalFFBloopIn>("Signal");
+    r.add<SignalFFBor>("Signal");
+    r.add<SignalFFBorIn>("Signal");
+    r.add<SignalSteadyStateIdentifier>("Signal");
+    r.add<Signal1DLookupTable>("Signal");
+    r.add<Signal2DLookupTable>("Signal");
+    r.add<Signal3DLookupTable>("Signal");
+    r.add<Signal1DPLOLookupTable>("Signal");
+    r.add<SignalCounter>("Signal");
+    r.add<SignalJKlatch>("Signal");
+    r.add<SignalXor>("Signal");
     r.add<SignalAdditiveNoise>("Signal");
+    r.add<SignalDeadZone>("Signal");
+    r.add<SignalHysteresis>("Signal");
+    r.add<SignalSampleAndHold>("Signal");
     r.add<HydraulicCheckValvePreLoaded>("Hydraulic");
     r.add<Hydraulic42Valve>("Hydraulic");
     r.add<MechanicRotationalInertiaWithGearRatio>("Mechanic");
