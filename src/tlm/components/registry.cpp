@@ -166,6 +166,7 @@
 #include "tlm/components/signal/SignalDeadZone.hpp"
 #include "tlm/components/signal/SignalHysteresis.hpp"
 #include "tlm/components/signal/SignalSampleAndHold.hpp"
+#include "tlm/components/signal/SignalLogger.hpp"
 #include "tlm/components/hydraulic/HydraulicCheckValvePreLoaded.hpp"
 #include "tlm/components/hydraulic/Hydraulic42Valve.hpp"
 #include "tlm/components/mechanic/MechanicRotationalInertiaWithGearRatio.hpp"
@@ -353,6 +354,7 @@ Registry makeDefaultRegistry() {
     r.add<SignalDeadZone>("Signal");
     r.add<SignalHysteresis>("Signal");
     r.add<SignalSampleAndHold>("Signal");
+    r.add<SignalLogger>("Signal");
     r.add<HydraulicCheckValvePreLoaded>("Hydraulic");
     r.add<Hydraulic42Valve>("Hydraulic");
     r.add<MechanicRotationalInertiaWithGearRatio>("Mechanic");
