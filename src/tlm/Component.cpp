@@ -257,6 +257,7 @@ bool Component::setValue(std::string_view key, double value) {
         if (!tail.empty() && tail != "Value") fail("signal port '{}' has no variable '{}'", head, tail);
         if (port->role != PortRole::Input && port->role != PortRole::Output)
             fail("port '{}' takes no value", head);
+        if (port->disabledStartValues & 1u) return false; // an output without a start value
         port->startValues[0] = value;
         return true;
     }

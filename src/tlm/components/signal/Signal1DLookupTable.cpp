@@ -14,6 +14,7 @@ void Signal1DLookupTable::configure(Configurator& c) {
     c.description("1D lookup table: linear interpolation in two columns of a CSV file or text");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "", "", _out);
+    c.disableStartValue("out", sig::value);
     c.filePath("filename", "Data file (absolute or relative to model path)", _filename);
     c.constant("text", "Text input (instead of file)", "", _text);
     c.constant("csvsep", "csv separator character", ",", _csvsep);

@@ -15,6 +15,7 @@ void Signal1DPLOLookupTable::configure(Configurator& c) {
         "1D lookup table: linear interpolation in two named columns of a PLO file or text");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "", "", _out);
+    c.disableStartValue("out", sig::value);
     c.filePath("filename", "Data file (absolute or relative to model path)", _filename);
     c.constant("text", "Text input (instead of file)", "", _text);
     c.constant("invar", "Name of input variable (in file)", "Time", _invar);

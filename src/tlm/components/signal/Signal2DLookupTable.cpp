@@ -12,6 +12,7 @@ void Signal2DLookupTable::configure(Configurator& c) {
     c.input("row", "", "", 0.0, _row);
     c.input("col", "", "", 0.0, _col);
     c.output("out", "", "", _out);
+    c.disableStartValue("out", sig::value);
     c.filePath("filename", "Data file (absolute or relative to model path)", _filename);
     c.constant("text", "Text input (instead of file)", "", _text);
     c.constant("numlineskip", "The number of lines to skip (from the top)", "", 0, _numlineskip);

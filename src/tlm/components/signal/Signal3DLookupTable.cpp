@@ -13,6 +13,7 @@ void Signal3DLookupTable::configure(Configurator& c) {
     c.input("col", "", "", 0.0, _col);
     c.input("plane", "", "", 0.0, _plane);
     c.output("out", "", "", _out);
+    c.disableStartValue("out", sig::value);
     c.filePath("filename", "Data file (absolute or relative to model path)", _filename);
     c.constant("text", "Text input (instead of file)", "", _text);
     c.constant("numlineskip", "The number of lines to skip (from the top)", "", 0, _numlineskip);

@@ -9,7 +9,9 @@ void SignalAcos::configure(Configurator& c) {
     c.description("out = acos(in); error = 1 outside its domain");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "acos(in)", "", _out);
+    c.disableStartValue("out", sig::value);
     c.output("error", "error", "", _error);
+    c.disableStartValue("error", sig::value);
 }
 
 // Outside [-1, 1] Hopsan gives acos of the nearer end and raises the error flag.

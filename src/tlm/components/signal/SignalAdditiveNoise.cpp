@@ -7,6 +7,7 @@ void SignalAdditiveNoise::configure(Configurator& c) {
     c.input("in", "", "", 0.0, _in);
     c.input("std_dev", "Amplitude Variance", "", 1.0, _stdDev);
     c.output("out", "", "", _out);
+    c.disableStartValue("out", sig::value);
     // Not in Hopsan; as SignalNoiseGenerator's (HopsanRandom.hpp).
     c.constant("seed", "Random seed (koppla; 0: derived from the component's name, 1: Hopsan's)",
                "", 0, _seed);

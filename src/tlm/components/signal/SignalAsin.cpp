@@ -9,7 +9,9 @@ void SignalAsin::configure(Configurator& c) {
     c.description("out = asin(in); error = 1 outside its domain");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "asin(in)", "", _out);
+    c.disableStartValue("out", sig::value);
     c.output("error", "error", "", _error);
+    c.disableStartValue("error", sig::value);
 }
 
 // Outside [-1, 1] Hopsan gives asin of the nearer end and raises the error flag.

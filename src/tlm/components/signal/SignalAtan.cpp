@@ -8,6 +8,7 @@ void SignalAtan::configure(Configurator& c) {
     c.description("out = atan(in)");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "atan(in)", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 void SignalAtan::step(double) {

@@ -9,6 +9,7 @@ void SignalAtan2::configure(Configurator& c) {
     c.input("inY", "", "", 0.0, _inY);
     c.input("inX", "", "", 0.0, _inX);
     c.output("out", "atan2(in)", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 void SignalAtan2::step(double) {

@@ -8,6 +8,7 @@ void SignalCeil::configure(Configurator& c) {
     c.description("out = ceil(in)");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "ceil(in)", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 void SignalCeil::step(double) {

@@ -8,6 +8,7 @@ void SignalCos::configure(Configurator& c) {
     c.description("out = cos(in)");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "cos(in)", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 void SignalCos::step(double) {

@@ -8,6 +8,7 @@ void SignalCosh::configure(Configurator& c) {
     c.description("out = cosh(in)");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "cosh(in)", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 void SignalCosh::step(double) {

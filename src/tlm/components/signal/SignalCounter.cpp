@@ -10,6 +10,7 @@ void SignalCounter::configure(Configurator& c) {
     c.description("Counter of the rising (r) and/or falling (f) flanks of in (in > 0.5 is true)");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 // As Hopsan: the count starts at 0 whatever the start value of out, and the input counts as

@@ -7,6 +7,7 @@ void SignalDeadZone::configure(Configurator& c) {
         "Dead zone: 0 between u_dstart and u_dend, in - u_dstart below, in - u_dend above");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "", "", _out);
+    c.disableStartValue("out", sig::value);
     c.input("u_dstart", "Start of Dead Zone", "", -1.0, _start);
     c.input("u_dend", "End of Dead Zone", "", 1.0, _end);
 }

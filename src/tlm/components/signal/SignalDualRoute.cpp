@@ -8,6 +8,7 @@ void SignalDualRoute::configure(Configurator& c) {
     c.input("in2", "", "", 0.0, _in2);
     c.input("route", "Input selection", "", 0.0, _route);
     c.output("out", "Selected input", "", _out);
+    c.disableStartValue("out", sig::value);
     c.constant("limit", "Limit value", "", 0.5, _limit);
 }
 

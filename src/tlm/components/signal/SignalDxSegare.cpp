@@ -19,6 +19,7 @@ void SignalDxSegare::configure(Configurator& c) {
     c.input("x", "Segment height", "", 0.0, _x);
     c.input("diameter", "Circle diameter", "", 0.0, _diameter);
     c.output("width", "Width", "", _width);
+    c.disableStartValue("width", sig::value);
 }
 
 void SignalDxSegare::step(double) {

@@ -8,6 +8,7 @@ void SignalExp::configure(Configurator& c) {
     c.description("out = exp(in)");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "exp(in)", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 void SignalExp::step(double) {

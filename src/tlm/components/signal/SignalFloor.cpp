@@ -8,6 +8,7 @@ void SignalFloor::configure(Configurator& c) {
     c.description("out = floor(in)");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "floor(in)", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 void SignalFloor::step(double) {

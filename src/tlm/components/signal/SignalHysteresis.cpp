@@ -7,6 +7,7 @@ void SignalHysteresis::configure(Configurator& c) {
     c.input("in", "", "", 0.0, _in);
     c.input("y_h", "Width of the Hysteresis", "", 1.0, _width);
     c.output("out", "", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 // Starts at out = in (Hopsan writes the output here).

@@ -6,6 +6,7 @@ void SignalMin::configure(Configurator& c) {
     c.description("The smallest of all signals connected to the multiport in");
     c.readMultiPort("in", _in, "Inputs (any number of connections)");
     c.output("out", "Min of the inputs", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 // Hopsan reads one dummy input of value 0 when nothing is connected.

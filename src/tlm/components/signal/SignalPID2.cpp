@@ -7,6 +7,7 @@ void SignalPID2::configure(Configurator& c) {
     c.input("e", "Control error", "", 0.0, _e);
     c.input("de", "Derivative signal input", "", 0.0, _de);
     c.output("u", "Control signal", "", _u);
+    c.disableStartValue("u", sig::value);
     c.constant("K", "Gain", "", 1.0, _K);
     c.constant("Ti", "Integral time", "s", 1.0, _Ti);
     c.constant("Tt", "Anti-windup tracking constant", "s", 1.0, _Tt);
@@ -17,7 +18,7 @@ void SignalPID2::configure(Configurator& c) {
     c.constant("Uoutmax", "Maximum output limit", "", 1e100, _Uoutmax);
 }
 
-// u keeps its start value until the first step (Hopsan computes nothing here). Hopsan only warns
+// u is 0 until the first step (Hopsan computes nothing here and gives u no start value). Hopsan warns
 // for Tt < Ti and reports Umin > Umax as an error without stopping; koppla stops on the errors.
 void SignalPID2::initialize() {
     if (_Umin > _Umax) fail("Umin ({}) must be <= Umax ({})", _Umin, _Umax);

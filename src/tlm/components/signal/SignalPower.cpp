@@ -9,6 +9,7 @@ void SignalPower::configure(Configurator& c) {
     c.input("in", "", "", 0.0, _in);
     c.input("x", "Exponential", "", 0.0, _x);
     c.output("out", "in^x", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 void SignalPower::step(double) {

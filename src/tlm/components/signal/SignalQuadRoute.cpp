@@ -10,6 +10,7 @@ void SignalQuadRoute::configure(Configurator& c) {
     c.input("in4", "", "", 0.0, _in4);
     c.input("route", "Input selection", "", 0.0, _route);
     c.output("out", "Selected input", "", _out);
+    c.disableStartValue("out", sig::value);
     c.constant("limit12", "Limit value between input 1 and 2", "", 0.5, _limit12);
     c.constant("limit23", "Limit value between input 2 and 3", "", 1.5, _limit23);
     c.constant("limit34", "Limit value between input 3 and 4", "", 2.5, _limit34);

@@ -8,6 +8,7 @@ void SignalRound::configure(Configurator& c) {
     c.description("out = round(in)");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "round(in)", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 void SignalRound::step(double) {

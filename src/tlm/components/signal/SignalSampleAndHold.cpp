@@ -7,6 +7,7 @@ void SignalSampleAndHold::configure(Configurator& c) {
     c.input("f_s", "Sampling Frequency", "Hz", 100.0, _fs);
     c.input("in", "", "", 0.0, _in);
     c.output("out", "", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 // out = in at the start; the first step samples again. f_s is read here only (as Hopsan).

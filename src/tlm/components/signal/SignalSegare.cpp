@@ -18,6 +18,7 @@ void SignalSegare::configure(Configurator& c) {
     c.input("x", "Segment height", "", 0.0, _x);
     c.input("diameter", "Circle diameter", "", 0.0, _diameter);
     c.output("area", "Segment area", "", _area);
+    c.disableStartValue("area", sig::value);
 }
 
 // A = (d^2/4) acos(1 - 2x/d) - (d/2)(d - 2x) sqrt((d - x) x / d^2), which Hopsan writes as

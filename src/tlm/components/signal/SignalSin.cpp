@@ -8,6 +8,7 @@ void SignalSin::configure(Configurator& c) {
     c.description("out = sin(in)");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "sin(in)", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 void SignalSin::step(double) {

@@ -8,6 +8,7 @@ void SignalSinh::configure(Configurator& c) {
     c.description("out = sinh(in)");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "sinh(in)", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 void SignalSinh::step(double) {

@@ -8,7 +8,9 @@ void SignalSqrt::configure(Configurator& c) {
     c.description("out = sqrt(in); error = 1 outside its domain");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "sqrt(in)", "", _out);
+    c.disableStartValue("out", sig::value);
     c.output("error", "error", "", _error);
+    c.disableStartValue("error", sig::value);
 }
 
 void SignalSqrt::step(double) {

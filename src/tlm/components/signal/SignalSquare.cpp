@@ -8,6 +8,7 @@ void SignalSquare::configure(Configurator& c) {
     c.description("out = in^2");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "in^2", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 void SignalSquare::step(double) {

@@ -10,6 +10,7 @@ void SignalSteadyStateIdentifier::configure(Configurator& c) {
     c.description("1 while the input is in steady state (range, variance-ratio or R-test)");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "1 if steadystate, else 0", "", _out);
+    c.disableStartValue("out", sig::value);
     // Hopsan's conditional constant: 0, 1, 2 for its choices 1, 2, 3.
     c.constant("method",
                "Estimation method (0: rectangular sliding window, 1: variance ratio "

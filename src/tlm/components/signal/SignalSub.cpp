@@ -7,6 +7,7 @@ void SignalSub::configure(Configurator& c) {
     c.readMultiPort("insum", _insum, "Added terms (any number of connections)");
     c.readMultiPort("insub", _insub, "Subtracted terms (any number of connections)");
     c.output("out", "sum(insum)-sum(insub)", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 void SignalSub::step(double) {

@@ -8,6 +8,7 @@ void SignalTanh::configure(Configurator& c) {
     c.description("out = tanh(in)");
     c.input("in", "", "", 0.0, _in);
     c.output("out", "tanh(in)", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 void SignalTanh::step(double) {

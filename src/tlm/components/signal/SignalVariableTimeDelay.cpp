@@ -10,6 +10,7 @@ void SignalVariableTimeDelay::configure(Configurator& c) {
     c.constant("maxMem", "Maximum allowed memory consumption", "MB", 50.0, _maxMem);
     c.input("in", "", "", 0.0, _in);
     c.output("out", "", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 // Hopsan only warns for dT < 0 and then uses 0.

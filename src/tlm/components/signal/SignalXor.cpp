@@ -9,6 +9,7 @@ void SignalXor::configure(Configurator& c) {
     c.input("in1", "", "", 0.0, _in1);
     c.input("in2", "", "", 0.0, _in2);
     c.output("out", "", "", _out);
+    c.disableStartValue("out", sig::value);
 }
 
 void SignalXor::step(double) {

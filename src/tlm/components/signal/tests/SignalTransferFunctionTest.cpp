@@ -204,7 +204,11 @@ TEST(SignalPID2, ProportionalPlusIntegral) {
     h.run(1.0, dt);
     const auto u = h.series("C#u#Value");
     const auto& t = h.time();
-    EXPECT_EQ(u[0], 0.0); // the start value: Hopsan computes nothing before the first step
+    EXPECT_EQ(u[0], 0.0); // Hopsan computes nothing before the first step
+    TlmHarness started;   // and u has no start value: a model's u#Value is refused (and warned)
+    EXPECT_FALSE(started.add("SignalPID2", "C").setValue("u#Value", 0.9));
+    started.run(0.01, dt);
+    EXPECT_EQ(started.series("C#u#Value").front(), 0.0);
     for (std::size_t i = 1; i < u.size(); ++i)
         EXPECT_REL_NEAR(u[i], K * e + K * e * t[i] / Ti, 1e-10) << t[i];
 }
