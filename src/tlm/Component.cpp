@@ -178,6 +178,13 @@ void Configurator::disableStartValue(std::string_view port, int variable) {
 
 // --- Component ----------------------------------------------------------------------------------
 
+void Component::stopSimulation(double time, std::string_view reason) {
+    if (!_stopRequest || _stopRequest->requested) return;
+    _stopRequest->requested = true;
+    _stopRequest->time = time;
+    _stopRequest->reason = std::string(reason);
+}
+
 std::string Component::fullName() const {
     std::string prefix;
     for (const System* s = _parent; s && s->parent(); s = s->parent()) prefix = s->name() + "$" + prefix;
@@ -250,6 +257,7 @@ bool Component::setValue(std::string_view key, double value) {
         if (!tail.empty() && tail != "Value") fail("signal port '{}' has no variable '{}'", head, tail);
         if (port->role != PortRole::Input && port->role != PortRole::Output)
             fail("port '{}' takes no value", head);
+        if (port->disabledStartValues & 1u) return false; // an output without a start value
         port->startValues[0] = value;
         return true;
     }
