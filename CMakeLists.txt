@@ -9,6 +9,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(KOPPLA_BUILD_TESTS "Build the unit and integration tests" ON)
 option(KOPPLA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+set(KOPPLA_TEST_TIMEOUT 300 CACHE STRING "Seconds each GoogleTest case may take (the debug preset: 1500)")
 # The libFuzzer programs of tests/fuzz (the fuzz preset: clang, ASan + UBSan, coverage for
 # libFuzzer in every library). Off: the normal build replays their corpora in CTest instead.
 option(KOPPLA_FUZZ "Build the libFuzzer targets (clang only; docs/fuzzing.md)" OFF)

@@ -22,5 +22,7 @@ function(koppla_add_test name)
   if(ARG_TEST_PREFIX)
     set(prefix TEST_PREFIX ${ARG_TEST_PREFIX})
   endif()
-  gtest_discover_tests(${name} ${prefix} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # Debug with the sanitizers runs the FE tests 10-30 times slower: the debug preset raises this.
+  gtest_discover_tests(${name} ${prefix} DISCOVERY_TIMEOUT 120
+    PROPERTIES TIMEOUT ${KOPPLA_TEST_TIMEOUT})
 endfunction()
