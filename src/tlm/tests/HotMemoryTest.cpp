@@ -34,16 +34,23 @@ TEST(HotMemory, NothingIsHeldOnceEveryBlockIsFreed) {
     GTEST_SKIP() << "AddressSanitizer's allocator keeps no glibc accounting (LeakSanitizer checks "
                     "this in the sanitize preset)";
 #endif
-    const std::size_t before = heapInUse();
     std::vector<void*> blocks;
     blocks.reserve(5000);
-    const std::size_t reserved = heapInUse(); // the vector's own buffer
-    for (int k = 0; k < 5000; ++k) blocks.push_back(hot::allocate(100)); // over two chunks
-    EXPECT_GT(heapInUse(), reserved + (std::size_t(1) << 18));
-    for (void* p : blocks) hot::deallocate(p);
-    EXPECT_EQ(heapInUse(), reserved);
-    blocks = {};
-    blocks.shrink_to_fit();
+    const auto round = [&] {
+        for (int k = 0; k < 5000; ++k) blocks.push_back(hot::allocate(100)); // over two chunks
+        const std::size_t held = heapInUse();
+        for (void* p : blocks) hot::deallocate(p);
+        blocks.clear();
+        return held;
+    };
+    // A first round lets the allocator's own bookkeeping (its list of chunks) reach the size
+    // it needs; other tests in the same process may have left it smaller. From then on a round
+    // (an FMU instantiated and freed again) must end where it started.
+    round();
+    const std::size_t before = heapInUse();
+    EXPECT_GT(round(), before + (std::size_t(1) << 18));
+    EXPECT_EQ(heapInUse(), before);
+    EXPECT_GT(round(), before + (std::size_t(1) << 18));
     EXPECT_EQ(heapInUse(), before);
 }
 
