@@ -187,7 +187,7 @@ set(fmi_test_definitions
 
 koppla_add_test(koppla_fmi_tests
   SOURCES ModelDescriptionTest.cpp ModelDescriptionRulesTest.cpp FileUriTest.cpp ZipTest.cpp
-    FmuImportTest.cpp FmuSimulationTest.cpp
+    FmuImportTest.cpp FmuFatalTest.cpp FmuSimulationTest.cpp
   DEPENDS koppla::fmi koppla_test_support koppla_libzip)
 target_compile_definitions(koppla_fmi_tests PRIVATE ${fmi_test_definitions})
 add_dependencies(koppla_fmi_tests koppla_test_fmus)

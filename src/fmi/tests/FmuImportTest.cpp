@@ -270,30 +270,6 @@ TEST(FmuImport, FmuErrorsCarryTheFmusMessage) {
     EXPECT_EQ(ball.state(), InstanceState::Error);
 }
 
-TEST(FmuImport, AfterFmi2FatalNoFunctionOfTheFmuIsCalled) {
-    Fmu fmu(kFmus / "BouncingBall.fmu");
-    auto other = fmu.instantiate("other");
-    auto ball = fmu.instantiate("ball");
-    ball.setReal(6, 1.5); // e > 1: the test model answers fmi2Fatal
-    start(ball, 0.0);
-    start(other, 0.0);
-    try {
-        ball.doStep(0.0, 0.01);
-        FAIL() << "no error";
-    } catch (const Error& e) {
-        const std::string m = e.what();
-        EXPECT_NE(m.find("fmi2DoStep returned fmi2Fatal: [logStatusError] fmi2DoStep: e = 1.5 > 1 "
-                         "would create energy"),
-                  std::string::npos)
-            << m;
-    }
-    EXPECT_EQ(ball.state(), InstanceState::Fatal);
-    // The standard: after fmi2Fatal no further call to any instance of the FMU.
-    EXPECT_THROW(other.doStep(0.0, 0.01), Error);
-    EXPECT_THROW(other.getReal(1), Error);
-    EXPECT_THROW(fmu.instantiate("third"), Error);
-} // the destructors skip fmi2FreeInstance
-
 TEST(FmuImport, TheCallSequenceIsGuarded) {
     Fmu fmu(kFmus / "BouncingBall.fmu");
     auto ball = fmu.instantiate("ball");
