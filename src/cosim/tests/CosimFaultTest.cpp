@@ -134,6 +134,8 @@ struct FmuClient {
         instance.setInteger(fmu.variable("port").valueReference, port);
         instance.enterInitializationMode();
     }
+    // A fixed parameter, so it may still be set in initialization mode (FMI 2.0.5 §3.2.3).
+    void setPort(int port) { instance.setInteger(fmu.variable("port").valueReference, port); }
 };
 
 TEST(CosimFaults, NoServerFailsTheInitializationWithinTheTimeout) {
@@ -156,11 +158,13 @@ TEST(CosimFaults, NoServerFailsTheInitializationWithinTheTimeout) {
 TEST(CosimFaults, HungServerTimesOutTheClient) {
     const fs::path dir = freshDir("fault_hung_server");
     link::Listener listener(0);
+    // The client (its FMU generated and loaded) first: under the sanitizers that can take longer
+    // than the server's accept timeout.
+    FmuClient client(pistonConfig(1.0), dir, listener.port());
     std::thread hung([&] {
         link::Connection c = listener.accept(5.0);
         std::this_thread::sleep_for(std::chrono::seconds(2)); // reads nothing, answers nothing
     });
-    FmuClient client(pistonConfig(1.0), dir, listener.port());
     const auto t0 = Clock::now();
     try {
         client.instance.exitInitializationMode();
@@ -176,6 +180,7 @@ TEST(CosimFaults, HungServerTimesOutTheClient) {
 TEST(CosimFaults, GarbageFromTheServerIsAProtocolError) {
     const fs::path dir = freshDir("fault_garbage");
     link::Listener listener(0);
+    FmuClient client(pistonConfig(2.0), dir, listener.port()); // first, as above
     std::thread garbage([&] {
         link::Connection c = listener.accept(5.0);
         (void)c.receive(5.0, "HELLO");
@@ -189,7 +194,6 @@ TEST(CosimFaults, GarbageFromTheServerIsAProtocolError) {
         c.sendRaw(frame);
         std::this_thread::sleep_for(std::chrono::milliseconds(500));
     });
-    FmuClient client(pistonConfig(2.0), dir, listener.port());
     try {
         client.instance.exitInitializationMode();
         FAIL() << "garbage accepted";
@@ -215,6 +219,9 @@ TEST(CosimFaults, KilledFeProcessEndsTheSystemSidePromptly) {
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
+    // The client's FMU is generated before the FE side starts waiting for it (that wait is
+    // limited; generating can be slow under the sanitizers).
+    FmuClient client(config, dir, 1); // its port once the FE side has one
     pid_t pid = 0;
     ASSERT_EQ(posix_spawn(&pid, KOPPLA_BINARY, nullptr, nullptr, argv.data(), environ), 0);
     int port = 0;
@@ -224,7 +231,7 @@ TEST(CosimFaults, KilledFeProcessEndsTheSystemSidePromptly) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     ASSERT_GT(port, 0);
-    FmuClient client(config, dir, port);
+    client.setPort(port);
     client.instance.exitInitializationMode();
     const double dt = config.control.dt;
     for (int n = 0; n < 100; ++n) ASSERT_TRUE(client.instance.doStep(n * dt, dt));
