@@ -46,6 +46,8 @@ koppla_test_fmu_binary(koppla_test_fmu_vdp VanDerPol)
 koppla_test_fmu_binary(koppla_test_fmu_ball_missing_symbol BouncingBall
   DEFINITIONS OMIT_fmi2GetStringStatus)
 koppla_test_fmu_binary(koppla_test_fmu_ball_crash BouncingBall DEFINITIONS CRASH_IN_DO_STEP)
+# Its null store must reach the CPU as a SIGSEGV: under the sanitize preset UBSan would stop it first.
+target_compile_options(koppla_test_fmu_ball_crash PRIVATE -fno-sanitize=undefined)
 koppla_test_fmu_binary(koppla_test_fmu_ball_hang BouncingBall DEFINITIONS HANG_IN_DO_STEP)
 
 set(ball_so "$<TARGET_FILE:koppla_test_fmu_ball>")
