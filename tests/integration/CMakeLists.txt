@@ -41,9 +41,9 @@ koppla_cli_test(bad.unknown_port 2 CMD system run ${KOPPLA_HMF_DATA}/bad/unknown
 # model runs; on the command line (--set) it is an error.
 koppla_cli_test(bad.unknown_parameter 0 CMD system run ${KOPPLA_HMF_DATA}/bad/unknown_parameter.hmf -o bad.csv
   ERR_REGEX "warning: .*unknown_parameter.hmf:10: component 'O' .*no parameter 'Kq#Value'; ignored, as Hopsan does")
-koppla_cli_test(bad.unknown_parameter_set 2 CMD system run ${KOPPLA_HMF_DATA}/bad/unknown_parameter.hmf -o bad.csv
-  --set O#Kq=1
-  ERR_REGEX "O#Kq")
+koppla_cli_test(bad.unknown_parameter_set 2 CMD system run ${KOPPLA_HMF_DATA}/divider.hmf -o bad.csv
+  --set "In#Kq=1"
+  ERR_REGEX "In#Kq.*no parameter 'Kq'")
 koppla_cli_test(bad.one_power_port 2 CMD system run ${KOPPLA_HMF_DATA}/bad/one_power_port.hmf -o bad.csv
   ERR_REGEX "one_power_port.hmf: .*O#P2.*nothing at its other end")
 koppla_cli_test(bad.two_c_ports 2 CMD system run ${KOPPLA_HMF_DATA}/bad/two_c_ports.hmf -o bad.csv

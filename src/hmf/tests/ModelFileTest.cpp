@@ -131,7 +131,6 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(BadCase{"malformed.hmf", {"malformed.hmf:", "malformed XML"}},
                       BadCase{"unknown_type.hmf", {"unknown_type.hmf:10", "HydraulicWarpDrive", "Engine"}},
                       BadCase{"unknown_port.hmf", {"unknown_port.hmf:12", "P7", "'O'"}},
-                      BadCase{"unknown_parameter.hmf", {"unknown_parameter.hmf:10", "Kq#Value", "'O'"}},
                       BadCase{"one_power_port.hmf", {"O#P2", "T2#P1", "nothing at its other end"}},
                       BadCase{"two_c_ports.hmf", {"two C-type ports", "T1#P1", "T2#P1"}},
                       BadCase{"nonfinite_parameter.hmf", {"nonfinite_parameter.hmf:8", "'T1'", "'p'", "finite"}},
@@ -141,6 +140,23 @@ INSTANTIATE_TEST_SUITE_P(
         std::string n = param.param.file;
         return n.substr(0, n.find('.'));
     });
+
+// A parameter the component does not have is what Hopsan warns about ("Failed to set parameter")
+// and then runs the model without: a warning naming file, line, component and parameter, and
+// the model's other values as written (here all defaults).
+TEST(ModelFile, AnUnknownParameterIsAWarningAsInHopsan) {
+    std::vector<std::string> warnings;
+    hmf::LoadOptions o;
+    o.logger = Logger([&](LogLevel, std::string_view m) { warnings.emplace_back(m); });
+    const auto model = hmf::loadModel(kData / "bad" / "unknown_parameter.hmf", o);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("unknown_parameter.hmf:10: component 'O' (HydraulicLaminarOrifice): "
+                               "no parameter 'Kq#Value'; ignored, as Hopsan does"),
+              std::string::npos)
+        << warnings[0];
+    tlm::Simulation sim(*model.system, model.settings);
+    sim.simulate();
+}
 
 TEST(ModelFile, MissingFileAndMissingReference) {
     EXPECT_NE(errorOf([] { hmf::loadModel(kData / "nope.hmf"); }).find("nope.hmf: no such file"), std::string::npos);

@@ -218,7 +218,7 @@ TEST(FMIWrapperQ, BadPortSpecsInAModelFile) {
     // Empty entries: koppla runs it, but says that Hopsan would not, at the parameter's line.
     EXPECT_EQ(model("NodeHydraulic:Port,Pin.P1.q,Pin.P1.p,,Pin.P1.c,Pin.P1.Zc,"), "(no error)");
     ASSERT_EQ(warnings.size(), 1u);
-    EXPECT_NE(warnings[0].find("q.hmf:9: component 'F' (FMIWrapperQ): portspecs: port 'Port' "
+    EXPECT_NE(warnings[0].find("q.hmf:8: component 'F' (FMIWrapperQ): portspecs: port 'Port' "
                                "leaves T, Qdot unmapped; Hopsan's FMIWrapperQ refuses"),
               std::string::npos)
         << warnings[0];

@@ -48,7 +48,7 @@ endfunction()
 file(MAKE_DIRECTORY "${cli_dir}")
 koppla_export_cli_test(example 0 FIXTURE exported_example
   CMD fmu export ${PROJECT_SOURCE_DIR}/examples/fmu/orifice_volume.hmf -o ${example_fmu}
-  OUT_REGEX "wrote .*orifice volume.fmu .modelIdentifier orifice_volume.*2 inputs, 3 outputs, 5 parameters")
+  OUT_REGEX "wrote .*orifice volume.fmu .modelIdentifier orifice_volume.*2 inputs, 5 outputs, 5 parameters")
 koppla_export_cli_test(check 0 REQUIRES exported_example
   CMD fmu check ${example_fmu} OUT_REGEX "passed: 0 error")
 koppla_export_cli_test(run 0 REQUIRES exported_example

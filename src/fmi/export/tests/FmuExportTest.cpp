@@ -127,7 +127,7 @@ TEST(FmuExport, ExternalSubsystemFilesTravelInResources) {
               result.entries.end());
     // Interface components inside a subsystem carry its name (Hopsan: hierarchy joined by '.').
     EXPECT_EQ(result.description.modelVariables[1].name, "Inner.Pin.P1.q");
-    EXPECT_EQ(result.description.modelVariables[5].name, "Inner.u.out.y");
+    EXPECT_EQ(result.description.modelVariables[7].name, "Inner.u.out.y"); // after q p T c Zc Qdot
 }
 
 TEST(FmuExport, BadInputNamesTheProblem) {
