@@ -70,11 +70,17 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   # changes a single result bit (no -ffast-math: results stay bit-identical to Hopsan's).
   add_compile_options(-fno-math-errno -fno-trapping-math)
   add_link_options(-fno-math-errno -fno-trapping-math)
-  # Component step() bodies live in their own .cpp; LTO lets the per-type step loops inline them.
-  include(CheckIPOSupported)
-  check_ipo_supported(RESULT KOPPLA_IPO_SUPPORTED OUTPUT KOPPLA_IPO_MESSAGE)
-  if(KOPPLA_IPO_SUPPORTED)
-    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  # Component step() bodies live in their own .cpp; LTO lets the per-type step loops inline them
+  # (a few per cent). Off by default: GCC generates a library's code again for every program that
+  # links it, and with ~280 components and ~20 test programs that took the test workflow past
+  # 20 minutes on 2 cores. -DKOPPLA_LTO=ON for a production build.
+  option(KOPPLA_LTO "Link-time optimisation of the Release build" OFF)
+  if(KOPPLA_LTO)
+    include(CheckIPOSupported)
+    check_ipo_supported(RESULT KOPPLA_IPO_SUPPORTED OUTPUT KOPPLA_IPO_MESSAGE)
+    if(KOPPLA_IPO_SUPPORTED)
+      set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+    endif()
   endif()
 endif()
 
